@@ -1,0 +1,89 @@
+//! The ball: mass, radius and the USBC core numbers (RG, differential, intermediate differential).
+
+use crate::error::{non_negative, positive, BowlError, Result};
+use crate::units::{inch, KG_PER_LB};
+use nalgebra::Vector3;
+
+/// A bowling ball with its CG at the geometric centre.
+///
+/// USBC definitions (DESIGN §3): `rg` is the low radius of gyration (about the pin axis),
+/// `diff = RG_high − RG_low`, `int_diff = RG_high − RG_intermediate`. All lengths in metres.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ball {
+    /// Mass, kg.
+    pub mass: f64,
+    /// Radius, m.
+    pub radius: f64,
+    /// Low radius of gyration, m.
+    pub rg: f64,
+    /// Total differential RG_high − RG_low, m.
+    pub diff: f64,
+    /// Intermediate differential RG_high − RG_intermediate, m.
+    pub int_diff: f64,
+}
+
+impl Ball {
+    /// A ball from SI values, validated: mass and radius finite and > 0, `rg` in (0, radius),
+    /// `diff`, `int_diff` ≥ 0 with `int_diff ≤ diff` (so the intermediate RG is not below the low RG)
+    /// and `rg + diff < radius`.
+    pub fn new(mass: f64, radius: f64, rg: f64, diff: f64, int_diff: f64) -> Result<Self> {
+        positive("mass", mass)?;
+        positive("radius", radius)?;
+        if !(rg.is_finite() && rg > 0.0 && rg < radius) {
+            return Err(BowlError::invalid("rg", rg, format!("must be finite and in (0, radius = {radius})")));
+        }
+        non_negative("diff", diff)?;
+        non_negative("int_diff", int_diff)?;
+        if rg + diff >= radius {
+            return Err(BowlError::invalid("diff", diff, format!("rg + diff must be < radius = {radius}")));
+        }
+        if int_diff > diff {
+            return Err(BowlError::invalid("int_diff", int_diff, format!("must be <= diff = {diff}")));
+        }
+        Ok(Ball { mass, radius, rg, diff, int_diff })
+    }
+
+    /// A ball from bowler units: weight in pounds, RG and differentials in inches, diameter in
+    /// inches (8.5–8.595 in is legal; 8.55 in is a typical value).
+    pub fn from_bowler(weight_lb: f64, rg_in: f64, diff_in: f64, int_diff_in: f64, diameter_in: f64) -> Result<Self> {
+        positive("weight_lb", weight_lb)?;
+        positive("diameter_in", diameter_in)?;
+        let b = Ball::new(weight_lb * KG_PER_LB, inch(diameter_in) / 2.0, inch(rg_in), inch(diff_in), inch(int_diff_in));
+        // Re-label errors with the bowler-unit parameter names.
+        b.map_err(|e| match e {
+            BowlError::InvalidParameter { name, allowed, .. } => {
+                let (n, v) = match name.as_str() {
+                    "rg" => ("rg_in", rg_in),
+                    "diff" => ("diff_in", diff_in),
+                    "int_diff" => ("int_diff_in", int_diff_in),
+                    "mass" => ("weight_lb", weight_lb),
+                    _ => ("diameter_in", diameter_in),
+                };
+                BowlError::invalid(n, v, format!("{allowed} (checked in SI units)"))
+            }
+            other => other,
+        })
+    }
+
+    /// Principal moments (kg·m²) on the body axes `(x: high, y: low, z: intermediate)`, USBC:
+    /// `I_low = m·RG²`, `I_high = m·(RG+diff)²`, `I_int = m·(RG+diff−int_diff)²`.
+    /// At φ = 0 the body axes start on the lane axes: low-RG axis along y, high along x.
+    pub fn principal_inertia(&self) -> Vector3<f64> {
+        let m = self.mass;
+        let high = self.rg + self.diff;
+        Vector3::new(m * high * high, m * self.rg * self.rg, m * (high - self.int_diff).powi(2))
+    }
+
+    /// The paper's principal moments on the same axes: `I_x' = m(RG+Diff)²`, `I_y' = m·RG²`,
+    /// `I_z' = m(RG+Diff+IntDiff)²`. Equal to [`Ball::principal_inertia`] when `int_diff = 0`.
+    pub fn paper_inertia(&self) -> Vector3<f64> {
+        let m = self.mass;
+        let high = self.rg + self.diff;
+        Vector3::new(m * high * high, m * self.rg * self.rg, m * (high + self.int_diff).powi(2))
+    }
+
+    /// The seed paper's ball: 6.8 kg, r = 10.85 cm, RG 6.35 cm, diff 0.1 cm, int_diff 0.
+    pub fn paper() -> Self {
+        Ball { mass: 6.8, radius: 0.1085, rg: 0.0635, diff: 0.001, int_diff: 0.0 }
+    }
+}

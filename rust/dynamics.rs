@@ -1,0 +1,355 @@
+//! Equations of motion (DESIGN §5): the `rigid` model (quaternion orientation, inertia turning with
+//! the ball, Chaplygin rolling) and the `paper` model (the seed paper's five ODEs at a fixed core
+//! angle φ, with its sign and factor errors corrected).
+//!
+//! Frames: lane frame as in [`crate::lane`]; contact point `c = (0, 0, −r)` from the centre, `a = −c`.
+//! Slip (contact-point) velocity `u = v + ω × c = (v_x − r·ω_y, v_y + r·ω_x)`.
+//! Sliding: `F = −μ·m·g·û`, torque about the centre `τ = c × F = (r·F_y, −r·F_x, 0)`.
+
+use crate::ball::Ball;
+use crate::integrate::Control;
+use crate::release::LaneRelease;
+use crate::units::G;
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+
+/// Motion phase.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// The contact point slips; kinetic friction acts against the slip.
+    Sliding = 0,
+    /// No slip at the contact point.
+    Rolling = 1,
+}
+
+/// Below this slip speed (m/s) the slip direction is taken from the hint instead of `u/|u|`.
+pub const SLIP_DIRECTION_FLOOR: f64 = 1e-13;
+
+/// A model of the ball's motion on a state of N numbers. Position is always `y[0..2]`.
+pub trait BallModel<const N: usize>: Sync {
+    /// The sliding-phase state at release.
+    fn initial_state(&self, rel: &LaneRelease) -> [f64; N];
+    /// Sliding right-hand side at friction `mu`; `hint` is the slip direction to use while |u| ≈ 0.
+    fn sliding_rhs(&self, mu: f64, hint: [f64; 2], y: &[f64; N], dy: &mut [f64; N]);
+    /// Rolling right-hand side.
+    fn rolling_rhs(&self, y: &[f64; N], dy: &mut [f64; N]);
+    /// Centre velocity (m/s) in either phase.
+    fn velocity(&self, phase: Phase, y: &[f64; N]) -> [f64; 2];
+    /// Angular velocity (rad/s, lane frame) in either phase.
+    fn omega(&self, phase: Phase, y: &[f64; N]) -> Vector3<f64>;
+    /// Slip velocity (m/s) of a sliding-phase state.
+    fn slip(&self, y: &[f64; N]) -> [f64; 2];
+    /// Turn a sliding-phase state (at zero slip) into a rolling-phase state.
+    fn to_rolling(&self, y: &[f64; N]) -> [f64; N];
+    /// Turn a rolling-phase state into a sliding-phase state (at zero slip).
+    fn to_sliding(&self, y: &[f64; N]) -> [f64; N];
+    /// The acceleration (m/s²) rolling needs from friction, or `None` if rolling never needs any
+    /// (an isotropic ball, or the paper's straight-line rolling).
+    fn rolling_accel(&self, y: &[f64; N]) -> Option<[f64; 2]>;
+    /// Error-control settings for relative tolerance `rtol`.
+    fn control(&self, rtol: f64, h_max: f64) -> Control<N>;
+    /// Kinetic energy, J.
+    fn energy(&self, phase: Phase, y: &[f64; N]) -> f64;
+    /// Angular momentum about the contact point, `M = I·ω + m·a × v` (kg·m²/s, lane frame).
+    fn contact_momentum(&self, phase: Phase, y: &[f64; N]) -> Vector3<f64>;
+}
+
+#[inline]
+fn unit_or(u: [f64; 2], hint: [f64; 2]) -> [f64; 2] {
+    let n = u[0].hypot(u[1]);
+    if n > SLIP_DIRECTION_FLOOR {
+        [u[0] / n, u[1] / n]
+    } else {
+        hint
+    }
+}
+
+/// The rigid-body model. State (11): `[x, y, v_x, v_y, L_x, L_y, L_z, q_w, q_i, q_j, q_k]` where
+/// `L` is the angular momentum about the centre while sliding and `M` (about the contact point)
+/// while rolling, and `q` the body→lane rotation. Body axes: x high-RG, y low-RG, z intermediate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rigid {
+    m: f64,
+    r: f64,
+    ib: Vector3<f64>,
+    ib_inv: Vector3<f64>,
+    /// (I_max − I_min) / I_min: how much orientation errors matter to the dynamics.
+    anisotropy: f64,
+}
+
+impl Rigid {
+    /// The rigid model for `ball` (USBC principal moments).
+    pub fn new(ball: &Ball) -> Self {
+        let ib = ball.principal_inertia();
+        let (lo, hi) = (ib.min(), ib.max());
+        Rigid { m: ball.mass, r: ball.radius, ib, ib_inv: ib.map(|v| 1.0 / v), anisotropy: (hi - lo) / lo }
+    }
+
+    #[inline]
+    fn rotation(y: &[f64; 11]) -> Matrix3<f64> {
+        UnitQuaternion::from_quaternion(Quaternion::new(y[7], y[8], y[9], y[10])).to_rotation_matrix().into_inner()
+    }
+
+    /// Lane-frame inertia tensor `R·I_b·Rᵀ`.
+    #[inline]
+    fn lane_inertia(&self, rot: &Matrix3<f64>) -> Matrix3<f64> {
+        rot * Matrix3::from_diagonal(&self.ib) * rot.transpose()
+    }
+
+    #[inline]
+    fn sliding_omega(&self, y: &[f64; 11], rot: &Matrix3<f64>) -> Vector3<f64> {
+        let l = Vector3::new(y[4], y[5], y[6]);
+        rot * (rot.transpose() * l).component_mul(&self.ib_inv)
+    }
+
+    /// Rolling: `ω = (I(q) + m r² diag(1,1,0))⁻¹ M` and `ω̇ = −J⁻¹ (ω × I(q) ω)`.
+    #[inline]
+    fn rolling_kinematics(&self, y: &[f64; 11]) -> (Vector3<f64>, Vector3<f64>) {
+        let rot = Self::rotation(y);
+        let il = self.lane_inertia(&rot);
+        let mut j = il;
+        let mr2 = self.m * self.r * self.r;
+        j[(0, 0)] += mr2;
+        j[(1, 1)] += mr2;
+        match j.cholesky() {
+            Some(chol) => {
+                let w = chol.solve(&Vector3::new(y[4], y[5], y[6]));
+                let wdot = -chol.solve(&w.cross(&(il * w)));
+                (w, wdot)
+            }
+            // Only reachable with a non-finite state; NaN makes the step controller reject the step.
+            None => (Vector3::repeat(f64::NAN), Vector3::repeat(f64::NAN)),
+        }
+    }
+
+    #[inline]
+    fn qdot(y: &[f64; 11], w: &Vector3<f64>, dy: &mut [f64; 11]) {
+        let q = Quaternion::new(y[7], y[8], y[9], y[10]);
+        let d = Quaternion::from_imag(*w) * q * 0.5;
+        dy[7] = d.w;
+        dy[8] = d.i;
+        dy[9] = d.j;
+        dy[10] = d.k;
+    }
+}
+
+impl BallModel<11> for Rigid {
+    fn initial_state(&self, rel: &LaneRelease) -> [f64; 11] {
+        let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), rel.phi);
+        let rot = q.to_rotation_matrix().into_inner();
+        let l = self.lane_inertia(&rot) * rel.omega;
+        [rel.x, 0.0, rel.vx, rel.vy, l.x, l.y, l.z, q.w, q.i, q.j, q.k]
+    }
+
+    #[inline]
+    fn sliding_rhs(&self, mu: f64, hint: [f64; 2], y: &[f64; 11], dy: &mut [f64; 11]) {
+        let rot = Self::rotation(y);
+        let w = self.sliding_omega(y, &rot);
+        let u = [y[2] - self.r * w.y, y[3] + self.r * w.x];
+        let uh = unit_or(u, hint);
+        let a = [-mu * G * uh[0], -mu * G * uh[1]];
+        dy[0] = y[2];
+        dy[1] = y[3];
+        dy[2] = a[0];
+        dy[3] = a[1];
+        // τ = c × F with F = m a.
+        dy[4] = self.r * self.m * a[1];
+        dy[5] = -self.r * self.m * a[0];
+        dy[6] = 0.0;
+        Self::qdot(y, &w, dy);
+    }
+
+    #[inline]
+    fn rolling_rhs(&self, y: &[f64; 11], dy: &mut [f64; 11]) {
+        let (w, wdot) = self.rolling_kinematics(y);
+        dy[0] = self.r * w.y;
+        dy[1] = -self.r * w.x;
+        dy[2] = self.r * wdot.y;
+        dy[3] = -self.r * wdot.x;
+        dy[4] = 0.0;
+        dy[5] = 0.0;
+        dy[6] = 0.0;
+        Self::qdot(y, &w, dy);
+    }
+
+    fn velocity(&self, phase: Phase, y: &[f64; 11]) -> [f64; 2] {
+        match phase {
+            Phase::Sliding => [y[2], y[3]],
+            Phase::Rolling => {
+                let (w, _) = self.rolling_kinematics(y);
+                [self.r * w.y, -self.r * w.x]
+            }
+        }
+    }
+
+    fn omega(&self, phase: Phase, y: &[f64; 11]) -> Vector3<f64> {
+        match phase {
+            Phase::Sliding => self.sliding_omega(y, &Self::rotation(y)),
+            Phase::Rolling => self.rolling_kinematics(y).0,
+        }
+    }
+
+    fn slip(&self, y: &[f64; 11]) -> [f64; 2] {
+        let w = self.sliding_omega(y, &Self::rotation(y));
+        [y[2] - self.r * w.y, y[3] + self.r * w.x]
+    }
+
+    fn to_rolling(&self, y: &[f64; 11]) -> [f64; 11] {
+        // M = L + m a × v, a × v = (−r v_y, r v_x, 0).
+        let mut z = *y;
+        z[4] = y[4] - self.m * self.r * y[3];
+        z[5] = y[5] + self.m * self.r * y[2];
+        let v = self.velocity(Phase::Rolling, &z);
+        z[2] = v[0];
+        z[3] = v[1];
+        z
+    }
+
+    fn to_sliding(&self, y: &[f64; 11]) -> [f64; 11] {
+        let v = self.velocity(Phase::Rolling, y);
+        let mut z = *y;
+        z[2] = v[0];
+        z[3] = v[1];
+        z[4] = y[4] + self.m * self.r * v[1];
+        z[5] = y[5] - self.m * self.r * v[0];
+        z
+    }
+
+    fn rolling_accel(&self, y: &[f64; 11]) -> Option<[f64; 2]> {
+        if self.anisotropy == 0.0 {
+            return None;
+        }
+        let (_, wdot) = self.rolling_kinematics(y);
+        Some([self.r * wdot.y, -self.r * wdot.x])
+    }
+
+    fn control(&self, rtol: f64, h_max: f64) -> Control<11> {
+        // Scales: 1 m, 1 m/s, the angular momentum of 10 rad/s about the centre, unit quaternion.
+        let lscale = 10.0 * self.ib.mean();
+        let mut atol = [rtol; 11];
+        for a in atol.iter_mut().skip(4).take(3) {
+            *a = rtol * lscale;
+        }
+        // An orientation error δq moves ω by about 2·anisotropy·|ω|·δq: weigh q by that, and leave it
+        // out of the norm altogether for an isotropic ball (its path does not depend on q).
+        let wq = (2.0 * self.anisotropy).min(1.0);
+        let mut weight = [1.0; 11];
+        for w in weight.iter_mut().skip(7) {
+            *w = wq;
+        }
+        Control { rtol, atol, weight, h_max }
+    }
+
+    fn energy(&self, phase: Phase, y: &[f64; 11]) -> f64 {
+        let v = self.velocity(phase, y);
+        let w = self.omega(phase, y);
+        let il = self.lane_inertia(&Self::rotation(y));
+        0.5 * self.m * (v[0] * v[0] + v[1] * v[1]) + 0.5 * w.dot(&(il * w))
+    }
+
+    fn contact_momentum(&self, phase: Phase, y: &[f64; 11]) -> Vector3<f64> {
+        match phase {
+            Phase::Sliding => Vector3::new(y[4] - self.m * self.r * y[3], y[5] + self.m * self.r * y[2], y[6]),
+            Phase::Rolling => Vector3::new(y[4], y[5], y[6]),
+        }
+    }
+}
+
+/// The seed paper's model, corrected (DESIGN §5). State (7): `[x, y, v_x, v_y, ω_x, ω_y, ω_z]`.
+/// The body frame is held at the fixed angle φ about z: `ω₁ = ω_x cosφ + ω_y sinφ`,
+/// `ω₂ = −ω_x sinφ + ω_y cosφ`, `ω₃ = ω_z`, with Euler's equations on the paper's principal moments.
+/// Rolling is the paper's straight line at constant velocity and spin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Paper {
+    m: f64,
+    r: f64,
+    i: Vector3<f64>,
+    cos_phi: f64,
+    sin_phi: f64,
+}
+
+impl Paper {
+    /// The paper model for `ball` at core angle `phi` (rad, lane frame).
+    pub fn new(ball: &Ball, phi: f64) -> Self {
+        Paper { m: ball.mass, r: ball.radius, i: ball.paper_inertia(), cos_phi: phi.cos(), sin_phi: phi.sin() }
+    }
+}
+
+impl BallModel<7> for Paper {
+    fn initial_state(&self, rel: &LaneRelease) -> [f64; 7] {
+        [rel.x, 0.0, rel.vx, rel.vy, rel.omega.x, rel.omega.y, rel.omega.z]
+    }
+
+    #[inline]
+    fn sliding_rhs(&self, mu: f64, hint: [f64; 2], y: &[f64; 7], dy: &mut [f64; 7]) {
+        let (c, s) = (self.cos_phi, self.sin_phi);
+        let (wx, wy, wz) = (y[4], y[5], y[6]);
+        let uh = unit_or([y[2] - self.r * wy, y[3] + self.r * wx], hint);
+        let a = [-mu * G * uh[0], -mu * G * uh[1]];
+        // τ = c × F = m r (a_y, −a_x, 0), into the body frame.
+        let (tx, ty) = (self.m * self.r * a[1], -self.m * self.r * a[0]);
+        let (t1, t2) = (c * tx + s * ty, -s * tx + c * ty);
+        let (w1, w2, w3) = (c * wx + s * wy, -s * wx + c * wy, wz);
+        let [i1, i2, i3] = [self.i.x, self.i.y, self.i.z];
+        let d1 = (t1 + (i2 - i3) * w2 * w3) / i1;
+        let d2 = (t2 + (i3 - i1) * w3 * w1) / i2;
+        let d3 = (i1 - i2) * w1 * w2 / i3;
+        dy[0] = y[2];
+        dy[1] = y[3];
+        dy[2] = a[0];
+        dy[3] = a[1];
+        dy[4] = c * d1 - s * d2;
+        dy[5] = s * d1 + c * d2;
+        dy[6] = d3;
+    }
+
+    #[inline]
+    fn rolling_rhs(&self, y: &[f64; 7], dy: &mut [f64; 7]) {
+        *dy = [y[2], y[3], 0.0, 0.0, 0.0, 0.0, 0.0];
+    }
+
+    fn velocity(&self, _phase: Phase, y: &[f64; 7]) -> [f64; 2] {
+        [y[2], y[3]]
+    }
+
+    fn omega(&self, _phase: Phase, y: &[f64; 7]) -> Vector3<f64> {
+        Vector3::new(y[4], y[5], y[6])
+    }
+
+    fn slip(&self, y: &[f64; 7]) -> [f64; 2] {
+        [y[2] - self.r * y[5], y[3] + self.r * y[4]]
+    }
+
+    fn to_rolling(&self, y: &[f64; 7]) -> [f64; 7] {
+        *y
+    }
+
+    fn to_sliding(&self, y: &[f64; 7]) -> [f64; 7] {
+        *y
+    }
+
+    fn rolling_accel(&self, _y: &[f64; 7]) -> Option<[f64; 2]> {
+        None
+    }
+
+    fn control(&self, rtol: f64, h_max: f64) -> Control<7> {
+        let mut atol = [rtol; 7];
+        for a in atol.iter_mut().skip(4) {
+            *a = rtol * 10.0;
+        }
+        Control { rtol, atol, weight: [1.0; 7], h_max }
+    }
+
+    fn energy(&self, _phase: Phase, y: &[f64; 7]) -> f64 {
+        let (c, s) = (self.cos_phi, self.sin_phi);
+        let (w1, w2) = (c * y[4] + s * y[5], -s * y[4] + c * y[5]);
+        0.5 * self.m * (y[2] * y[2] + y[3] * y[3]) + 0.5 * (self.i.x * w1 * w1 + self.i.y * w2 * w2 + self.i.z * y[6] * y[6])
+    }
+
+    fn contact_momentum(&self, _phase: Phase, y: &[f64; 7]) -> Vector3<f64> {
+        let (c, s) = (self.cos_phi, self.sin_phi);
+        let (w1, w2) = (c * y[4] + s * y[5], -s * y[4] + c * y[5]);
+        let (l1, l2) = (self.i.x * w1, self.i.y * w2);
+        let l = Vector3::new(c * l1 - s * l2, s * l1 + c * l2, self.i.z * y[6]);
+        l + Vector3::new(-self.m * self.r * y[3], self.m * self.r * y[2], 0.0)
+    }
+}

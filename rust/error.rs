@@ -1,0 +1,85 @@
+//! The engine's one error type. Every variant says which parameter was wrong, what value it had and
+//! what is allowed, so the message can be shown to a user as it is.
+
+use thiserror::Error;
+
+/// Errors from constructing bowlcore values or running a shot.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum BowlError {
+    /// A parameter is outside its allowed range (or not finite).
+    #[error("invalid {name} = {value}: {allowed}")]
+    InvalidParameter {
+        /// Parameter name as the user wrote it (e.g. `rg`, `zones[2].mu`).
+        name: String,
+        /// The offending value, formatted.
+        value: String,
+        /// What is allowed, in words (e.g. `must be finite and in (0, radius)`).
+        allowed: String,
+    },
+    /// An array or list has the wrong shape or length.
+    #[error("invalid shape of {name}: got {got}, expected {expected}")]
+    InvalidShape {
+        /// Parameter name.
+        name: String,
+        /// The shape that was given.
+        got: String,
+        /// The shape that is allowed.
+        expected: String,
+    },
+    /// Two friction zones of an oil pattern overlap.
+    #[error("zones[{first}] and zones[{second}] overlap ({detail}); zones must not overlap")]
+    OverlappingZones {
+        /// Index of the first zone.
+        first: usize,
+        /// Index of the second zone.
+        second: usize,
+        /// The overlapping region in boards and feet.
+        detail: String,
+    },
+}
+
+impl BowlError {
+    /// Shorthand for [`BowlError::InvalidParameter`].
+    pub fn invalid(name: impl Into<String>, value: impl std::fmt::Display, allowed: impl Into<String>) -> Self {
+        BowlError::InvalidParameter { name: name.into(), value: value.to_string(), allowed: allowed.into() }
+    }
+}
+
+/// Result alias used throughout the engine.
+pub type Result<T> = std::result::Result<T, BowlError>;
+
+/// Check that `value` is finite and strictly positive.
+pub fn positive(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(BowlError::invalid(name, value, "must be finite and > 0"))
+    }
+}
+
+/// Check that `value` is finite and ≥ 0.
+pub fn non_negative(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(BowlError::invalid(name, value, "must be finite and >= 0"))
+    }
+}
+
+/// Check that `value` is finite.
+pub fn finite(name: &str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(BowlError::invalid(name, value, "must be finite"))
+    }
+}
+
+/// Check that `value` is finite and in the closed range `[lo, hi]`.
+pub fn in_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64> {
+    if value.is_finite() && value >= lo && value <= hi {
+        Ok(value)
+    } else {
+        Err(BowlError::invalid(name, value, format!("must be finite and in [{lo}, {hi}]")))
+    }
+}

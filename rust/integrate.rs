@@ -1,0 +1,337 @@
+//! Adaptive Dormand–Prince 5(4) with FSAL, Hairer's 4th-order dense output and PI step control,
+//! plus event location on the dense output.
+//!
+//! Written here rather than taken from an ODE crate because the shot is shaped around its events:
+//! the right-hand side changes at every friction-zone edge and at the slip → roll switch, so the
+//! driver ([`crate::shot`]) must see each accepted step's dense output, stop exactly on the first
+//! event, and restart cleanly from there. Coefficients and controller follow Hairer, Nørsett and
+//! Wanner, *Solving Ordinary Differential Equations I*, §II.4–5 and their `dopri5` code.
+
+/// A system of N first-order ODEs `y' = f(t, y)`.
+pub trait System<const N: usize> {
+    /// Evaluate `dy = f(t, y)`.
+    fn rhs(&self, t: f64, y: &[f64; N], dy: &mut [f64; N]);
+}
+
+/// Step-size control settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Control<const N: usize> {
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance per component.
+    pub atol: [f64; N],
+    /// Weight of each component in the error norm (0 leaves it out).
+    pub weight: [f64; N],
+    /// Largest step, same unit as t.
+    pub h_max: f64,
+}
+
+// Dormand–Prince 5(4) tableau.
+const C2: f64 = 0.2;
+const C3: f64 = 0.3;
+const C4: f64 = 0.8;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 0.2;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+// PI controller (Hairer): safety 0.9, step ratio in [0.2, 10], beta 0.04.
+const SAFE: f64 = 0.9;
+const FAC1: f64 = 0.2;
+const FAC2: f64 = 10.0;
+const BETA: f64 = 0.04;
+const EXPO1: f64 = 0.2 - BETA * 0.75;
+
+/// The dense output of one accepted step: a 4th-order polynomial in θ = (t − t0)/h.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Dense<const N: usize> {
+    /// Start of the step.
+    pub t0: f64,
+    /// Step length.
+    pub h: f64,
+    r: [[f64; N]; 5],
+}
+
+impl<const N: usize> Dense<N> {
+    /// Component `i` at fraction `theta` ∈ [0, 1] of the step.
+    #[inline]
+    pub fn component(&self, i: usize, theta: f64) -> f64 {
+        let t1 = 1.0 - theta;
+        let r = &self.r;
+        r[0][i] + theta * (r[1][i] + t1 * (r[2][i] + theta * (r[3][i] + t1 * r[4][i])))
+    }
+
+    /// The whole state at fraction `theta` of the step.
+    #[inline]
+    pub fn state(&self, theta: f64) -> [f64; N] {
+        let mut y = [0.0; N];
+        for (i, yi) in y.iter_mut().enumerate() {
+            *yi = self.component(i, theta);
+        }
+        y
+    }
+
+    /// Time at fraction `theta`.
+    #[inline]
+    pub fn time(&self, theta: f64) -> f64 {
+        self.t0 + theta * self.h
+    }
+}
+
+/// Why a step could not be taken.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepFailure {
+    /// The step size fell below round-off of t.
+    StepTooSmall,
+    /// The right-hand side or the error estimate became NaN or infinite.
+    NotFinite,
+}
+
+/// Dormand–Prince stepper state.
+#[derive(Debug, Clone)]
+pub struct Dopri<const N: usize> {
+    /// Current time.
+    pub t: f64,
+    /// Current state.
+    pub y: [f64; N],
+    /// f(t, y) (first stage of the next step: FSAL).
+    k1: [f64; N],
+    /// Suggested next step.
+    pub h: f64,
+    facold: f64,
+    last_rejected: bool,
+    /// Dense output of the last accepted step.
+    pub dense: Dense<N>,
+    /// Accepted steps.
+    pub n_accepted: u64,
+    /// Rejected steps.
+    pub n_rejected: u64,
+    /// Right-hand-side evaluations.
+    pub n_eval: u64,
+}
+
+#[inline]
+fn comb<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
+    let mut out = *y;
+    for (c, k) in terms {
+        let hc = h * c;
+        for i in 0..N {
+            out[i] += hc * k[i];
+        }
+    }
+    out
+}
+
+impl<const N: usize> Dopri<N> {
+    /// Start at `(t, y)` with a first step `h` (if `h <= 0`, Hairer's initial-step heuristic picks one).
+    pub fn new<S: System<N>>(sys: &S, t: f64, y: [f64; N], h: f64, ctl: &Control<N>) -> Self {
+        let mut k1 = [0.0; N];
+        sys.rhs(t, &y, &mut k1);
+        let mut s = Dopri {
+            t,
+            y,
+            k1,
+            h,
+            facold: 1e-4,
+            last_rejected: false,
+            dense: Dense { t0: t, h: 0.0, r: [y, [0.0; N], [0.0; N], [0.0; N], [0.0; N]] },
+            n_accepted: 0,
+            n_rejected: 0,
+            n_eval: 1,
+        };
+        if !(h > 0.0) {
+            s.h = s.initial_step(sys, ctl);
+        }
+        s.h = s.h.min(ctl.h_max);
+        s
+    }
+
+    /// Restart at `(t, y)` (after an event changed the right-hand side), keeping the step-size history.
+    pub fn restart<S: System<N>>(&mut self, sys: &S, t: f64, y: [f64; N]) {
+        self.t = t;
+        self.y = y;
+        sys.rhs(t, &y, &mut self.k1);
+        self.n_eval += 1;
+        self.facold = 1e-4;
+        self.last_rejected = false;
+    }
+
+    fn norm(&self, v: &[f64; N], ctl: &Control<N>) -> f64 {
+        let (mut s, mut n) = (0.0, 0.0);
+        for i in 0..N {
+            if ctl.weight[i] > 0.0 {
+                let sc = ctl.atol[i] + ctl.rtol * self.y[i].abs();
+                let e = ctl.weight[i] * v[i] / sc;
+                s += e * e;
+                n += 1.0;
+            }
+        }
+        if n > 0.0 {
+            (s / n).sqrt()
+        } else {
+            0.0
+        }
+    }
+
+    /// Hairer's `hinit`: a first step from the sizes of y, f and an estimate of f'.
+    fn initial_step<S: System<N>>(&mut self, sys: &S, ctl: &Control<N>) -> f64 {
+        let d0 = self.norm(&self.y, ctl);
+        let d1 = self.norm(&self.k1, ctl);
+        let h0 = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 } else { 0.01 * d0 / d1 };
+        let h0 = h0.min(ctl.h_max);
+        let y1 = comb(&self.y, h0, &[(1.0, &self.k1)]);
+        let mut f1 = [0.0; N];
+        sys.rhs(self.t + h0, &y1, &mut f1);
+        self.n_eval += 1;
+        let mut diff = [0.0; N];
+        for i in 0..N {
+            diff[i] = f1[i] - self.k1[i];
+        }
+        let d2 = self.norm(&diff, ctl) / h0;
+        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        (100.0 * h0).min(h1).min(ctl.h_max)
+    }
+
+    /// Take one accepted step (retrying with smaller steps as the error control asks). On return
+    /// `self.dense` covers the step just taken and `self.t`, `self.y` are its end.
+    pub fn step<S: System<N>>(&mut self, sys: &S, ctl: &Control<N>) -> Result<(), StepFailure> {
+        let (t, y, k1) = (self.t, self.y, self.k1);
+        loop {
+            let h = self.h.min(ctl.h_max);
+            if h <= 1e-14 * t.abs().max(1.0) {
+                return Err(StepFailure::StepTooSmall);
+            }
+            let mut k2 = [0.0; N];
+            let mut k3 = [0.0; N];
+            let mut k4 = [0.0; N];
+            let mut k5 = [0.0; N];
+            let mut k6 = [0.0; N];
+            let mut k7 = [0.0; N];
+            sys.rhs(t + C2 * h, &comb(&y, h, &[(A21, &k1)]), &mut k2);
+            sys.rhs(t + C3 * h, &comb(&y, h, &[(A31, &k1), (A32, &k2)]), &mut k3);
+            sys.rhs(t + C4 * h, &comb(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]), &mut k4);
+            sys.rhs(t + C5 * h, &comb(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]), &mut k5);
+            let ys = comb(&y, h, &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
+            sys.rhs(t + h, &ys, &mut k6);
+            let y1 = comb(&y, h, &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+            sys.rhs(t + h, &y1, &mut k7);
+            self.n_eval += 6;
+            let mut errv = [0.0; N];
+            let mut sq = 0.0;
+            let mut n = 0.0;
+            for i in 0..N {
+                errv[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                if ctl.weight[i] > 0.0 {
+                    let sc = ctl.atol[i] + ctl.rtol * y[i].abs().max(y1[i].abs());
+                    let e = ctl.weight[i] * errv[i] / sc;
+                    sq += e * e;
+                    n += 1.0;
+                }
+            }
+            let err = if n > 0.0 { (sq / n).sqrt() } else { 0.0 };
+            if !err.is_finite() || y1.iter().any(|v| !v.is_finite()) {
+                // Treat as a failed step: shrink hard and retry; give up if it keeps happening.
+                self.n_rejected += 1;
+                self.h = h * FAC1;
+                self.last_rejected = true;
+                if self.h <= 1e-14 * t.abs().max(1.0) {
+                    return Err(StepFailure::NotFinite);
+                }
+                continue;
+            }
+            let fac11 = err.powf(EXPO1);
+            if err <= 1.0 {
+                let fac = (fac11 / self.facold.powf(BETA) / SAFE).clamp(1.0 / FAC2, 1.0 / FAC1);
+                let mut hnew = h / fac;
+                if self.last_rejected {
+                    hnew = hnew.min(h);
+                }
+                self.facold = err.max(1e-4);
+                self.last_rejected = false;
+                self.n_accepted += 1;
+                // Dense output (Hairer's contd5).
+                let mut r = [[0.0; N]; 5];
+                for i in 0..N {
+                    let ydiff = y1[i] - y[i];
+                    let bspl = h * k1[i] - ydiff;
+                    r[0][i] = y[i];
+                    r[1][i] = ydiff;
+                    r[2][i] = bspl;
+                    r[3][i] = ydiff - h * k7[i] - bspl;
+                    r[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+                }
+                self.dense = Dense { t0: t, h, r };
+                self.t = t + h;
+                self.y = y1;
+                self.k1 = k7;
+                self.h = hnew.min(ctl.h_max);
+                return Ok(());
+            }
+            self.n_rejected += 1;
+            self.h = h / (1.0 / FAC1).min(fac11 / SAFE);
+            self.last_rejected = true;
+        }
+    }
+}
+
+/// Find θ in `[a, b]` with `g(θ) = 0`, given `g(a) > 0 ≥ g(b)`, by the Illinois variant of regula
+/// falsi; stops when the bracket is below `tol` (in θ). Returns the right end of the final bracket,
+/// so the returned point is never before the event.
+pub fn locate_root(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, tol: f64, g: impl Fn(f64) -> f64) -> f64 {
+    let mut side = 0i8;
+    for _ in 0..100 {
+        if b - a <= tol {
+            break;
+        }
+        let mut c = (a * gb - b * ga) / (gb - ga);
+        if !(c > a && c < b) {
+            c = 0.5 * (a + b);
+        }
+        let gc = g(c);
+        if gc > 0.0 {
+            a = c;
+            ga = gc;
+            if side == 1 {
+                gb *= 0.5;
+            }
+            side = 1;
+        } else {
+            b = c;
+            gb = gc;
+            if side == -1 {
+                ga *= 0.5;
+            }
+            side = -1;
+        }
+    }
+    b
+}

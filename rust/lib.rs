@@ -1,0 +1,32 @@
+//! bowlcore: a physics engine and targeting tool for ten-pin bowling.
+//!
+//! A ball (mass, radius, RG, differentials) released with a speed, spin and direction slides and
+//! then rolls down a lane whose friction follows an oil pattern. The engine integrates that motion
+//! with an adaptive Dormand–Prince 5(4) method that stops exactly on every friction-zone edge and
+//! phase switch, and reports what happens at the pins.
+//!
+//! Layers point one way: [`ball`], [`lane`], [`release`], [`pattern`] are values; [`dynamics`] the
+//! equations of motion; [`integrate`] the integrator; [`shot`] drives one shot. The Python bindings
+//! (feature `python`) live in `python/` and are the only place pyo3 appears.
+#![warn(missing_docs)]
+
+pub mod ball;
+pub mod dynamics;
+pub mod error;
+pub mod integrate;
+pub mod lane;
+pub mod pattern;
+pub mod reference;
+pub mod release;
+pub mod shot;
+pub mod units;
+
+#[cfg(feature = "python")]
+mod python;
+
+pub use ball::Ball;
+pub use error::{BowlError, Result};
+pub use lane::{Hand, Lane};
+pub use pattern::{FrictionMap, OilPattern, Zone};
+pub use release::Release;
+pub use shot::{simulate, ModelKind, Outcome, Shot, ShotOptions};

@@ -1,0 +1,306 @@
+//! Oil patterns as friction maps μ(x, y).
+//!
+//! A pattern is stated the way pattern sheets state it: boards counted from the **right** gutter
+//! (board 1 at the right edge), distances in feet from the foul line. Zones are rectangles of
+//! inclusive board ranges × foot ranges with a friction coefficient; a grid gives μ per board × per
+//! foot row. Everything outside is the dry μ. Internally both become one rectilinear table of cells
+//! with μ constant in each; edges across which μ does not change are dropped, so the integrator
+//! stops only where the friction really jumps.
+
+use crate::error::{BowlError, Result};
+use crate::lane::Lane;
+use crate::units::M_PER_FT;
+
+/// One rectangular friction zone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Zone {
+    /// First board (inclusive), counted from the right gutter, 1-based.
+    pub first_board: u32,
+    /// Last board (inclusive), counted from the right gutter.
+    pub last_board: u32,
+    /// Start distance from the foul line, ft.
+    pub start_ft: f64,
+    /// End distance from the foul line, ft.
+    pub end_ft: f64,
+    /// Friction coefficient in the zone, in (0, 1].
+    pub mu: f64,
+}
+
+/// An oil pattern: piecewise-constant friction on a rectilinear table of cells.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OilPattern {
+    /// Name shown to users.
+    pub name: String,
+    /// Friction outside every zone (the dry lane), in (0, 1].
+    pub dry_mu: f64,
+    /// Number of boards the pattern was written for.
+    pub boards: u32,
+    /// Cell edges across the lane, in boards from the right gutter, ascending, interior only.
+    board_edges: Vec<f64>,
+    /// Cell edges down the lane, ft, ascending, interior only.
+    foot_edges: Vec<f64>,
+    /// μ per cell, row-major: `(foot_edges.len() + 1) × (board_edges.len() + 1)`.
+    cells: Vec<f64>,
+    /// The zones it was built from (empty for a grid pattern).
+    pub zones: Vec<Zone>,
+}
+
+/// Check a friction coefficient: finite and in (0, 1].
+pub fn check_mu(name: &str, mu: f64) -> Result<f64> {
+    if mu.is_finite() && mu > 0.0 && mu <= 1.0 {
+        Ok(mu)
+    } else {
+        Err(BowlError::invalid(name, mu, "must be finite and in (0, 1]"))
+    }
+}
+
+impl OilPattern {
+    /// A pattern from zones on `lane` (boards and length are checked against it). Zones must lie on
+    /// the lane (boards 1..=lane.boards, 0 ≤ start_ft < end_ft ≤ lane length), have μ in (0, 1] and
+    /// must not overlap.
+    pub fn from_zones(name: &str, zones: &[Zone], dry_mu: f64, lane: &Lane) -> Result<Self> {
+        check_mu("dry_mu", dry_mu)?;
+        let length_ft = lane.length / M_PER_FT;
+        for (i, z) in zones.iter().enumerate() {
+            let n = lane.boards;
+            if z.first_board < 1 || z.first_board > n {
+                return Err(BowlError::invalid(format!("zones[{i}].first_board"), z.first_board, format!("must be a board in [1, {n}]")));
+            }
+            if z.last_board < z.first_board || z.last_board > n {
+                return Err(BowlError::invalid(
+                    format!("zones[{i}].last_board"),
+                    z.last_board,
+                    format!("must be in [first_board = {}, {n}]", z.first_board),
+                ));
+            }
+            if !(z.start_ft.is_finite() && z.start_ft >= 0.0 && z.start_ft < length_ft) {
+                return Err(BowlError::invalid(format!("zones[{i}].start_ft"), z.start_ft, format!("must be finite and in [0, {length_ft})")));
+            }
+            if !(z.end_ft.is_finite() && z.end_ft > z.start_ft && z.end_ft <= length_ft) {
+                return Err(BowlError::invalid(
+                    format!("zones[{i}].end_ft"),
+                    z.end_ft,
+                    format!("must be finite and in (start_ft = {}, {length_ft}]", z.start_ft),
+                ));
+            }
+            check_mu(&format!("zones[{i}].mu"), z.mu)?;
+        }
+        for i in 0..zones.len() {
+            for j in i + 1..zones.len() {
+                let (a, b) = (zones[i], zones[j]);
+                let b_lo = a.first_board.max(b.first_board);
+                let b_hi = a.last_board.min(b.last_board);
+                let f_lo = a.start_ft.max(b.start_ft);
+                let f_hi = a.end_ft.min(b.end_ft);
+                if b_lo <= b_hi && f_lo < f_hi {
+                    return Err(BowlError::OverlappingZones {
+                        first: i,
+                        second: j,
+                        detail: format!("boards {b_lo}-{b_hi}, {f_lo}-{f_hi} ft"),
+                    });
+                }
+            }
+        }
+        let mut bx: Vec<f64> = zones.iter().flat_map(|z| [(z.first_board - 1) as f64, z.last_board as f64]).collect();
+        let mut fy: Vec<f64> = zones.iter().flat_map(|z| [z.start_ft, z.end_ft]).collect();
+        sort_dedup(&mut bx);
+        sort_dedup(&mut fy);
+        bx.retain(|&b| b > 0.0 && b < lane.boards as f64);
+        let nbx = bx.len() + 1;
+        let nfy = fy.len() + 1;
+        let mut cells = vec![dry_mu; nbx * nfy];
+        for (iy, row) in cells.chunks_mut(nbx).enumerate() {
+            let f_lo = if iy == 0 { f64::NEG_INFINITY } else { fy[iy - 1] };
+            let f_hi = if iy == fy.len() { f64::INFINITY } else { fy[iy] };
+            for (ix, c) in row.iter_mut().enumerate() {
+                let b_lo = if ix == 0 { 0.0 } else { bx[ix - 1] };
+                let b_hi = if ix == bx.len() { lane.boards as f64 } else { bx[ix] };
+                let (bm, fm) = (0.5 * (b_lo + b_hi), mid(f_lo, f_hi));
+                if let Some(z) = zones
+                    .iter()
+                    .find(|z| bm > (z.first_board - 1) as f64 && bm < z.last_board as f64 && fm > z.start_ft && fm < z.end_ft)
+                {
+                    *c = z.mu;
+                }
+            }
+        }
+        let mut p = OilPattern { name: name.to_string(), dry_mu, boards: lane.boards, board_edges: bx, foot_edges: fy, cells, zones: zones.to_vec() };
+        p.drop_redundant_edges();
+        Ok(p)
+    }
+
+    /// A pattern from a grid of μ: `mu[row][board]` with `rows` rows of `foot_step` ft each from
+    /// the foul line and `lane.boards` columns, board 1 (right gutter) first. Beyond the last row
+    /// the lane is dry.
+    pub fn from_grid(name: &str, mu: &[f64], rows: usize, cols: usize, foot_step: f64, dry_mu: f64, lane: &Lane) -> Result<Self> {
+        check_mu("dry_mu", dry_mu)?;
+        if !(foot_step.is_finite() && foot_step > 0.0) {
+            return Err(BowlError::invalid("foot_step", foot_step, "must be finite and > 0"));
+        }
+        let length_ft = lane.length / M_PER_FT;
+        if rows == 0 || cols != lane.boards as usize || mu.len() != rows * cols {
+            return Err(BowlError::InvalidShape {
+                name: "mu".into(),
+                got: format!("({rows}, {cols})"),
+                expected: format!("(n_rows >= 1, {}) — one column per board, board 1 at the right gutter first", lane.boards),
+            });
+        }
+        if rows as f64 * foot_step > length_ft * (1.0 + 1e-12) {
+            return Err(BowlError::invalid("mu", format!("{rows} rows x {foot_step} ft"), format!("the grid must end by the head pin ({length_ft} ft)")));
+        }
+        for (k, &m) in mu.iter().enumerate() {
+            check_mu(&format!("mu[{}, {}]", k / cols, k % cols), m)?;
+        }
+        // Cell columns run in board order (board 1 first), as the input does.
+        let bx: Vec<f64> = (1..cols).map(|b| b as f64).collect();
+        let fy: Vec<f64> = (0..=rows).map(|r| r as f64 * foot_step).collect();
+        let mut cells = vec![dry_mu; cols * (rows + 2)];
+        for r in 0..rows {
+            cells[(r + 1) * cols..(r + 2) * cols].copy_from_slice(&mu[r * cols..(r + 1) * cols]);
+        }
+        let mut p = OilPattern { name: name.to_string(), dry_mu, boards: lane.boards, board_edges: bx, foot_edges: fy, cells, zones: vec![] };
+        p.drop_redundant_edges();
+        Ok(p)
+    }
+
+    fn ncols(&self) -> usize {
+        self.board_edges.len() + 1
+    }
+
+    /// Remove interior edges across which μ is the same on both sides everywhere.
+    fn drop_redundant_edges(&mut self) {
+        loop {
+            let nc = self.ncols();
+            let nr = self.foot_edges.len() + 1;
+            if let Some(k) = (1..nc).find(|&k| (0..nr).all(|r| self.cells[r * nc + k - 1] == self.cells[r * nc + k])) {
+                self.cells = (0..nr).flat_map(|r| (0..nc).filter(move |&c| c != k).map(move |c| (r, c))).map(|(r, c)| self.cells[r * nc + c]).collect();
+                self.board_edges.remove(k - 1);
+                continue;
+            }
+            if let Some(k) = (1..nr).find(|&k| (0..nc).all(|c| self.cells[(k - 1) * nc + c] == self.cells[k * nc + c])) {
+                self.cells.drain(k * nc..(k + 1) * nc);
+                self.foot_edges.remove(k - 1);
+                continue;
+            }
+            break;
+        }
+    }
+
+    /// μ at a board position (from the right gutter, continuous: board b spans [b−1, b]) and distance (ft).
+    pub fn mu_at_board_ft(&self, board_from_right: f64, feet: f64) -> f64 {
+        let c = self.board_edges.partition_point(|&e| e <= board_from_right);
+        let r = self.foot_edges.partition_point(|&e| e <= feet);
+        self.cells[r * self.ncols() + c]
+    }
+
+    /// Where the oil ends: the last foot edge with μ ≠ dry before it, ft (0 for a dry lane).
+    pub fn length_ft(&self) -> f64 {
+        self.foot_edges.last().copied().unwrap_or(0.0)
+    }
+
+    /// The friction map in lane-frame metres for `lane`.
+    pub fn friction_map(&self, lane: &Lane) -> Result<FrictionMap> {
+        if self.boards != lane.boards {
+            return Err(BowlError::invalid(
+                "lane.boards",
+                lane.boards,
+                format!("pattern {:?} was written for {} boards", self.name, self.boards),
+            ));
+        }
+        let hw = lane.half_width();
+        // Board b from the right spans x in [hw − b·bw, hw − (b−1)·bw]: ascending x = descending boards.
+        let x_edges: Vec<f64> = self.board_edges.iter().rev().map(|&b| hw - b * lane.board_width).collect();
+        let y_edges: Vec<f64> = self.foot_edges.iter().map(|&f| f * M_PER_FT).collect();
+        let nc = self.ncols();
+        let nr = self.foot_edges.len() + 1;
+        let mut cells = Vec::with_capacity(nc * nr);
+        for r in 0..nr {
+            for c in (0..nc).rev() {
+                cells.push(self.cells[r * nc + c]);
+            }
+        }
+        Ok(FrictionMap { x_edges, y_edges, cells })
+    }
+}
+
+fn mid(lo: f64, hi: f64) -> f64 {
+    match (lo.is_finite(), hi.is_finite()) {
+        (true, true) => 0.5 * (lo + hi),
+        (false, true) => hi - 1.0,
+        (true, false) => lo + 1.0,
+        (false, false) => 0.0,
+    }
+}
+
+fn sort_dedup(v: &mut Vec<f64>) {
+    v.sort_by(|a, b| a.total_cmp(b));
+    v.dedup();
+}
+
+/// μ on a rectilinear table of lane-frame cells (metres, x ascending). The outer cells extend to
+/// ±∞; the gutters are the shot's business, not the map's.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrictionMap {
+    x_edges: Vec<f64>,
+    y_edges: Vec<f64>,
+    cells: Vec<f64>,
+}
+
+/// A cell of a [`FrictionMap`]: its index, bounds and μ.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cell {
+    /// Column index (x).
+    pub ix: usize,
+    /// Row index (y).
+    pub iy: usize,
+    /// Bounds `[x_lo, x_hi) × [y_lo, y_hi)`, m (±∞ for the outer cells).
+    pub x_lo: f64,
+    /// Upper x bound.
+    pub x_hi: f64,
+    /// Lower y bound.
+    pub y_lo: f64,
+    /// Upper y bound.
+    pub y_hi: f64,
+    /// Friction coefficient.
+    pub mu: f64,
+}
+
+impl FrictionMap {
+    /// Uniform friction everywhere.
+    pub fn uniform(mu: f64) -> Self {
+        FrictionMap { x_edges: vec![], y_edges: vec![], cells: vec![mu] }
+    }
+
+    /// The cell with indices `(ix, iy)`.
+    pub fn cell(&self, ix: usize, iy: usize) -> Cell {
+        let nx = self.x_edges.len();
+        let ny = self.y_edges.len();
+        Cell {
+            ix,
+            iy,
+            x_lo: if ix == 0 { f64::NEG_INFINITY } else { self.x_edges[ix - 1] },
+            x_hi: if ix == nx { f64::INFINITY } else { self.x_edges[ix] },
+            y_lo: if iy == 0 { f64::NEG_INFINITY } else { self.y_edges[iy - 1] },
+            y_hi: if iy == ny { f64::INFINITY } else { self.y_edges[iy] },
+            mu: self.cells[iy * (nx + 1) + ix],
+        }
+    }
+
+    /// The cell containing `(x, y)`; a point on an edge belongs to the cell above/right of it,
+    /// unless `vx`/`vy` say the ball is moving the other way across that edge.
+    pub fn locate(&self, x: f64, y: f64, vx: f64, vy: f64) -> Cell {
+        let ix = if vx < 0.0 { self.x_edges.partition_point(|&e| e < x) } else { self.x_edges.partition_point(|&e| e <= x) };
+        let iy = if vy < 0.0 { self.y_edges.partition_point(|&e| e < y) } else { self.y_edges.partition_point(|&e| e <= y) };
+        self.cell(ix, iy)
+    }
+
+    /// μ at `(x, y)`.
+    pub fn mu_at(&self, x: f64, y: f64) -> f64 {
+        self.locate(x, y, 0.0, 0.0).mu
+    }
+
+    /// Number of cells.
+    pub fn n_cells(&self) -> usize {
+        self.cells.len()
+    }
+}

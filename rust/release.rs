@@ -1,0 +1,163 @@
+//! The release: where the ball leaves the hand, in which direction, how fast, and with what spin.
+
+use crate::error::{finite, non_negative, positive, BowlError, Result};
+use crate::lane::{Hand, Lane};
+use crate::units::{MPS_PER_MPH, RADPS_PER_RPM};
+use nalgebra::Vector3;
+
+/// A release, stated in the bowler's **hand frame**: the lane frame for a right-hander and its
+/// mirror image (x → −x) for a left-hander, so a left-hander's release with the same numbers is the
+/// mirror image of the right-hander's shot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Release {
+    /// Starting board, bowler's count (board 1 at the hand-side gutter, 20 the centre).
+    pub board: f64,
+    /// Launch angle, degrees from the lane's y axis, positive toward the hand-side gutter ("out").
+    pub angle_deg: f64,
+    /// Ball speed at release, m/s.
+    pub speed: f64,
+    /// Angular velocity at release in the hand frame, rad/s (the paper's form: (−30, −30, 10)).
+    pub omega: Vector3<f64>,
+    /// Bowling hand.
+    pub hand: Hand,
+    /// The paper's φ: angle (degrees, about z, counter-clockwise seen from above in the hand frame)
+    /// between the low-RG axis and the lane's y axis at release. 0 = low-RG axis along y.
+    pub core_angle_deg: f64,
+}
+
+/// A release in bowler terms, relative to the launch direction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BowlerSpin {
+    /// Speed, mph.
+    pub speed_mph: f64,
+    /// Rev rate |ω|, rpm.
+    pub rev_rate_rpm: f64,
+    /// Axis rotation, degrees: 0 = pure forward roll, 90 = full side roll toward the hook side.
+    pub axis_rotation_deg: f64,
+    /// Axis tilt, degrees above horizontal.
+    pub axis_tilt_deg: f64,
+}
+
+impl Release {
+    /// A release with the spin as a hand-frame vector (rad/s), validated. `angle_deg` must be in
+    /// (−90, 90) (the ball must go down the lane), `speed` > 0, every number finite.
+    pub fn new(board: f64, angle_deg: f64, speed: f64, omega: [f64; 3], hand: Hand, core_angle_deg: f64) -> Result<Self> {
+        finite("board", board)?;
+        if !(angle_deg.is_finite() && angle_deg.abs() < 90.0) {
+            return Err(BowlError::invalid("angle_deg", angle_deg, "must be finite and in (-90, 90)"));
+        }
+        positive("speed", speed)?;
+        for (i, w) in omega.iter().enumerate() {
+            finite(&format!("omega[{i}]"), *w)?;
+        }
+        finite("core_angle_deg", core_angle_deg)?;
+        Ok(Release { board, angle_deg, speed, omega: Vector3::from(omega), hand, core_angle_deg })
+    }
+
+    /// A release in bowler units: speed (mph), rev rate (rpm), axis rotation and tilt (degrees)
+    /// relative to the launch direction. Axis rotation in [−180, 180], tilt in [−90, 90].
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_bowler(
+        board: f64,
+        angle_deg: f64,
+        speed_mph: f64,
+        rev_rate_rpm: f64,
+        axis_rotation_deg: f64,
+        axis_tilt_deg: f64,
+        hand: Hand,
+        core_angle_deg: f64,
+    ) -> Result<Self> {
+        positive("speed_mph", speed_mph)?;
+        non_negative("rev_rate_rpm", rev_rate_rpm)?;
+        if !(axis_rotation_deg.is_finite() && axis_rotation_deg.abs() <= 180.0) {
+            return Err(BowlError::invalid("axis_rotation_deg", axis_rotation_deg, "must be finite and in [-180, 180]"));
+        }
+        if !(axis_tilt_deg.is_finite() && axis_tilt_deg.abs() <= 90.0) {
+            return Err(BowlError::invalid("axis_tilt_deg", axis_tilt_deg, "must be finite and in [-90, 90]"));
+        }
+        if !(angle_deg.is_finite() && angle_deg.abs() < 90.0) {
+            return Err(BowlError::invalid("angle_deg", angle_deg, "must be finite and in (-90, 90)"));
+        }
+        let omega = spin_vector(angle_deg, rev_rate_rpm, axis_rotation_deg, axis_tilt_deg);
+        Release::new(board, angle_deg, speed_mph * MPS_PER_MPH, omega.into(), hand, core_angle_deg)
+    }
+
+    /// This release in bowler terms (speed in mph, rev rate, axis rotation and tilt relative to the
+    /// launch direction). Inverse of [`Release::from_bowler`].
+    pub fn bowler_spin(&self) -> BowlerSpin {
+        let w = self.omega;
+        let n = w.norm();
+        let (f, back) = roll_axes(self.angle_deg);
+        let (rot, tilt) = if n > 0.0 {
+            let h = Vector3::new(w.x, w.y, 0.0);
+            (h.dot(&back).atan2(h.dot(&f)).to_degrees(), (w.z / n).clamp(-1.0, 1.0).asin().to_degrees())
+        } else {
+            (0.0, 0.0)
+        };
+        BowlerSpin {
+            speed_mph: self.speed / MPS_PER_MPH,
+            rev_rate_rpm: n / RADPS_PER_RPM,
+            axis_rotation_deg: rot,
+            axis_tilt_deg: tilt,
+        }
+    }
+
+    /// The release in the lane frame for `lane`: starting x (m), velocity (m/s), ω (rad/s) and the
+    /// core angle φ (rad, lane frame). Checks that the board is on the lane.
+    pub fn lane_initial(&self, lane: &Lane) -> Result<LaneRelease> {
+        lane.check_board("board", self.board)?;
+        let s = self.hand.sign();
+        let th = self.angle_deg.to_radians();
+        Ok(LaneRelease {
+            x: lane.board_to_x(self.board, self.hand),
+            vx: s * self.speed * th.sin(),
+            vy: self.speed * th.cos(),
+            omega: Vector3::new(self.omega.x, s * self.omega.y, s * self.omega.z),
+            phi: s * self.core_angle_deg.to_radians(),
+        })
+    }
+
+    /// The seed paper's release on `board` (bowler's count) at `angle_deg`: 8 m/s, ω = (−30, −30, 10) rad/s.
+    pub fn paper(board: f64, angle_deg: f64) -> Self {
+        Release {
+            board,
+            angle_deg,
+            speed: 8.0,
+            omega: Vector3::new(-30.0, -30.0, 10.0),
+            hand: Hand::Right,
+            core_angle_deg: 0.0,
+        }
+    }
+}
+
+/// The release in lane-frame numbers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LaneRelease {
+    /// Starting x, m.
+    pub x: f64,
+    /// Velocity across, m/s.
+    pub vx: f64,
+    /// Velocity down the lane, m/s.
+    pub vy: f64,
+    /// Angular velocity, rad/s.
+    pub omega: Vector3<f64>,
+    /// Core angle φ about z, rad.
+    pub phi: f64,
+}
+
+/// Unit forward-roll axis and unit "hook-side" side-roll axis for a launch at `angle_deg` (hand frame).
+/// Forward roll along d = (sin θ, cos θ, 0) needs ω ∥ ẑ × d; full side roll that hooks back is ω ∥ −d.
+fn roll_axes(angle_deg: f64) -> (Vector3<f64>, Vector3<f64>) {
+    let th = angle_deg.to_radians();
+    let d = Vector3::new(th.sin(), th.cos(), 0.0);
+    (Vector3::z().cross(&d), -d)
+}
+
+/// Hand-frame spin vector (rad/s) for a rev rate (rpm), axis rotation and tilt (degrees) relative to
+/// a launch at `angle_deg`.
+pub fn spin_vector(angle_deg: f64, rev_rate_rpm: f64, axis_rotation_deg: f64, axis_tilt_deg: f64) -> Vector3<f64> {
+    let (f, back) = roll_axes(angle_deg);
+    let (rot, tilt) = (axis_rotation_deg.to_radians(), axis_tilt_deg.to_radians());
+    let axis = tilt.cos() * (rot.cos() * f + rot.sin() * back) + tilt.sin() * Vector3::z();
+    axis * (rev_rate_rpm * RADPS_PER_RPM)
+}

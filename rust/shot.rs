@@ -1,0 +1,626 @@
+//! One shot: integrate a release down the lane, phase by phase and friction cell by friction cell,
+//! stopping exactly on every event (DESIGN §7), and report what a bowler and a coach look at.
+
+use crate::ball::Ball;
+use crate::dynamics::{BallModel, Paper, Phase, Rigid};
+use crate::error::{BowlError, Result};
+use crate::integrate::{locate_root, Control, Dopri, System};
+use crate::lane::{Hand, Lane};
+use crate::pattern::{Cell, FrictionMap, OilPattern};
+use crate::release::{LaneRelease, Release};
+use crate::units::{ft, G, RADPS_PER_RPM};
+
+/// Which equations of motion to integrate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ModelKind {
+    /// Rigid body with the inertia tensor turning with the ball (default).
+    Rigid,
+    /// The seed paper's fixed-φ five ODEs (for reproducing the paper).
+    Paper,
+}
+
+impl ModelKind {
+    /// Parse `"rigid"` / `"paper"`.
+    pub fn parse(s: &str) -> Result<Self> {
+        match s {
+            "rigid" => Ok(ModelKind::Rigid),
+            "paper" => Ok(ModelKind::Paper),
+            _ => Err(BowlError::invalid("model", format!("{s:?}"), "must be \"rigid\" or \"paper\"")),
+        }
+    }
+}
+
+/// Integration and output settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ShotOptions {
+    /// Equations of motion.
+    pub model: ModelKind,
+    /// Relative tolerance of the step control (absolute tolerances scale with it; see the models).
+    pub rtol: f64,
+    /// Largest step, s. 0.25 s keeps a slow ball's step count bounded without costing a normal shot anything.
+    pub h_max: f64,
+    /// Most integrator steps (accepted + rejected) before the shot ends with an `Error` outcome.
+    pub max_steps: u64,
+    /// Sample the path every `sample_dt` seconds (plus the final point); `None` records no path.
+    pub sample_dt: Option<f64>,
+}
+
+impl Default for ShotOptions {
+    fn default() -> Self {
+        ShotOptions { model: ModelKind::Rigid, rtol: 1e-8, h_max: 0.25, max_steps: 20_000, sample_dt: None }
+    }
+}
+
+impl ShotOptions {
+    /// Validate the settings.
+    pub fn check(&self) -> Result<()> {
+        if !(self.rtol.is_finite() && self.rtol >= 1e-14 && self.rtol <= 1e-2) {
+            return Err(BowlError::invalid("rtol", self.rtol, "must be finite and in [1e-14, 1e-2]"));
+        }
+        if !(self.h_max.is_finite() && self.h_max > 0.0) {
+            return Err(BowlError::invalid("h_max", self.h_max, "must be finite and > 0"));
+        }
+        if self.max_steps == 0 {
+            return Err(BowlError::invalid("max_steps", self.max_steps, "must be >= 1"));
+        }
+        if let Some(dt) = self.sample_dt {
+            if !(dt.is_finite() && dt >= 1e-5) {
+                return Err(BowlError::invalid("sample_dt", dt, "must be finite and >= 1e-5 s"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// How a shot ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// The ball's centre reached the head pin's line (y = lane length).
+    Pins = 0,
+    /// The ball's centre passed over a gutter edge.
+    Gutter = 1,
+    /// The ball stopped moving down the lane (v_y ≤ 0).
+    Stalled = 2,
+    /// The integration failed (step limit, step size underflow); see the reason.
+    Error = 3,
+}
+
+impl Outcome {
+    /// Name as shown to users.
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::Pins => "pins",
+            Outcome::Gutter => "gutter",
+            Outcome::Stalled => "stalled",
+            Outcome::Error => "error",
+        }
+    }
+}
+
+/// The path sampled at a fixed time step (lane frame, SI).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Samples {
+    /// Time, s.
+    pub t: Vec<f64>,
+    /// Centre x, m (0 = centre board, + toward the right gutter).
+    pub x: Vec<f64>,
+    /// Centre y, m from the foul line.
+    pub y: Vec<f64>,
+    /// Velocity x, m/s.
+    pub vx: Vec<f64>,
+    /// Velocity y, m/s.
+    pub vy: Vec<f64>,
+    /// Angular velocity, rad/s, rows of (x, y, z).
+    pub omega: Vec<[f64; 3]>,
+    /// Slip speed |u|, m/s.
+    pub slip_speed: Vec<f64>,
+    /// μ under the ball.
+    pub mu: Vec<f64>,
+    /// Phase: 0 sliding, 1 rolling.
+    pub phase: Vec<u8>,
+}
+
+/// Everything a shot reports. Lengths in m, times in s, angles in degrees; boards in the bowler's
+/// count; quantities that did not occur are NaN.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Shot {
+    /// How the shot ended.
+    pub outcome: Outcome,
+    /// Why, for `Error` (empty otherwise).
+    pub reason: String,
+    /// Time at the end, s.
+    pub t_end: f64,
+    /// Final centre position (x, y), m.
+    pub end_position: [f64; 2],
+    /// Entry board at the pins.
+    pub entry_board: f64,
+    /// Entry offset from the head pin's centre, m, positive on the hook (pocket) side.
+    pub entry_offset: f64,
+    /// Entry angle, degrees, positive when moving back toward the centre from the hand side.
+    pub entry_angle_deg: f64,
+    /// Speed at the pins, m/s.
+    pub entry_speed: f64,
+    /// Rev rate at the pins, rpm.
+    pub entry_rev_rate_rpm: f64,
+    /// Time the ball first starts to roll, s.
+    pub t_roll: f64,
+    /// Distance down the lane where it first rolls, m.
+    pub roll_distance: f64,
+    /// Board where it first rolls.
+    pub roll_board: f64,
+    /// Breakpoint board (furthest toward the hand-side gutter, where v_x changes sign).
+    pub breakpoint_board: f64,
+    /// Breakpoint distance, m.
+    pub breakpoint_distance: f64,
+    /// Board at the arrows (15 ft).
+    pub arrows_board: f64,
+    /// Accepted steps.
+    pub n_steps: u64,
+    /// Rejected steps.
+    pub n_rejected: u64,
+    /// Right-hand-side evaluations.
+    pub n_eval: u64,
+    /// Events handled (zone crossings and phase switches).
+    pub n_events: u64,
+    /// The sampled path, if asked for.
+    pub samples: Option<Samples>,
+}
+
+/// Simulate one shot of `ball` on `pattern` from `release` on `lane`.
+///
+/// Returns `Err` only for invalid input (a board off the lane, a pattern written for another lane,
+/// bad options); a shot that cannot be integrated comes back with outcome `Error` and its reason.
+pub fn simulate(ball: &Ball, pattern: &OilPattern, release: &Release, lane: &Lane, opts: &ShotOptions) -> Result<Shot> {
+    opts.check()?;
+    let map = pattern.friction_map(lane)?;
+    let rel = release.lane_initial(lane)?;
+    Ok(simulate_lane(ball, &map, lane, &rel, release.hand, opts))
+}
+
+/// Simulate from lane-frame numbers on a prepared friction map (the sweep's entry point: no
+/// validation and no allocation unless samples are asked for).
+pub fn simulate_lane(ball: &Ball, map: &FrictionMap, lane: &Lane, rel: &LaneRelease, hand: Hand, opts: &ShotOptions) -> Shot {
+    match opts.model {
+        ModelKind::Rigid => run(&Rigid::new(ball), map, lane, rel, hand, opts),
+        ModelKind::Paper => run(&Paper::new(ball, rel.phi), map, lane, rel, hand, opts),
+    }
+}
+
+struct Segment<'a, M> {
+    model: &'a M,
+    mu: f64,
+    phase: Phase,
+    hint: [f64; 2],
+}
+
+impl<const N: usize, M: BallModel<N>> System<N> for Segment<'_, M> {
+    #[inline]
+    fn rhs(&self, _t: f64, y: &[f64; N], dy: &mut [f64; N]) {
+        match self.phase {
+            Phase::Sliding => self.model.sliding_rhs(self.mu, self.hint, y, dy),
+            Phase::Rolling => self.model.rolling_rhs(y, dy),
+        }
+    }
+}
+
+/// Events that end a segment (the right-hand side changes or the shot ends).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Stop {
+    Pins,
+    GutterRight,
+    GutterLeft,
+    Stall,
+    CellXLo,
+    CellXHi,
+    CellYLo,
+    CellYHi,
+    SlipZero,
+    SlipSmall,
+    FrictionLimit,
+}
+
+/// The slip speed (m/s) at which an asymmetric core's slide is ended by switching to rolling when
+/// the exact zero is not found within the next step. Approaching zero slip, the wobble of such a
+/// core turns the slip direction ever faster (it spirals into zero), so the zero is not a clean sign
+/// change. Switching at |u| = δ keeps the angular momentum about the contact point exactly (the
+/// rolling state follows from it), moves the roll time by about δ/(μ·g·(1 + m r²/I)) and the path by
+/// about δ²/(2 μ g): δ = 100·rtol m/s (capped at 1 mm/s) keeps both below the tolerance.
+pub fn slip_snap(rtol: f64) -> f64 {
+    (100.0 * rtol).min(1e-3)
+}
+
+/// Interior points per step at which position events are checked for sign changes (so a cell
+/// entered and left within one step is caught unless the path dips in and out within 1/8 step).
+const POSITION_SAMPLES: usize = 8;
+/// A slip-zero root is accepted as the switch to rolling only if the slip there is below this
+/// fraction of the slip at the step's start (else the direction turned, it did not vanish).
+const SLIP_ROOT_FRACTION: f64 = 1e-3;
+
+struct Driver<'a, const N: usize, M: BallModel<N>> {
+    model: &'a M,
+    lane: &'a Lane,
+    hand: Hand,
+    ctl: Control<N>,
+    arrows_y: f64,
+    phase: Phase,
+    cell: Cell,
+    hint: [f64; 2],
+    shot: Shot,
+    next_sample: f64,
+    /// Slip speed (m/s) below which an asymmetric ball is switched to rolling (see [`slip_snap`]).
+    slip_snap: f64,
+    /// The slip has been above `slip_snap` since sliding began (so falling below it is an event).
+    armed: bool,
+    /// A slip-small event stopped the last segment here: roll from it unless the next step finds
+    /// the exact zero.
+    snap_pending: Option<(f64, [f64; N])>,
+}
+
+impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
+    fn segment(&self) -> Segment<'a, M> {
+        Segment { model: self.model, mu: self.cell.mu, phase: self.phase, hint: self.hint }
+    }
+
+    fn slip(&self, y: &[f64; N]) -> [f64; 2] {
+        match self.phase {
+            Phase::Sliding => self.model.slip(y),
+            Phase::Rolling => [0.0, 0.0],
+        }
+    }
+
+    /// Friction margin while rolling: μ·g − |needed acceleration| (> 0: rolling holds).
+    fn friction_margin(&self, y: &[f64; N]) -> f64 {
+        match self.model.rolling_accel(y) {
+            Some(a) => self.cell.mu * G - a[0].hypot(a[1]),
+            None => f64::INFINITY,
+        }
+    }
+
+    fn record(&mut self, t: f64, y: &[f64; N]) {
+        if let Some(s) = self.shot.samples.as_mut() {
+            let v = self.model.velocity(self.phase, y);
+            let w = self.model.omega(self.phase, y);
+            let u = match self.phase {
+                Phase::Sliding => self.model.slip(y),
+                Phase::Rolling => [0.0, 0.0],
+            };
+            s.t.push(t);
+            s.x.push(y[0]);
+            s.y.push(y[1]);
+            s.vx.push(v[0]);
+            s.vy.push(v[1]);
+            s.omega.push([w.x, w.y, w.z]);
+            s.slip_speed.push(u[0].hypot(u[1]));
+            s.mu.push(self.cell.mu);
+            s.phase.push(self.phase as u8);
+        }
+    }
+
+    /// Record samples on the dense output of the current step up to `t_end`.
+    fn record_until(&mut self, stepper: &Dopri<N>, t_end: f64, dt: f64) {
+        while self.next_sample <= t_end {
+            let d = &stepper.dense;
+            let y = d.state(((self.next_sample - d.t0) / d.h).clamp(0.0, 1.0));
+            self.record(self.next_sample, &y);
+            self.next_sample += dt;
+        }
+    }
+
+    /// Enter rolling from a zero-slip sliding state, or stay sliding if the friction under the ball
+    /// cannot hold the roll. Returns the state for the new phase.
+    fn try_roll(&mut self, t: f64, y: &[f64; N]) -> [f64; N] {
+        let z = self.model.to_rolling(y);
+        if self.shot.t_roll.is_nan() {
+            self.shot.t_roll = t;
+            self.shot.roll_distance = y[1];
+            self.shot.roll_board = self.lane.x_to_board(y[0], self.hand);
+        }
+        self.phase = Phase::Rolling;
+        self.check_roll(&z)
+    }
+
+    /// While rolling: if the friction needed exceeds μ·m·g, switch to sliding at zero slip with the
+    /// slip direction opposite to the friction force rolling would need.
+    fn check_roll(&mut self, y: &[f64; N]) -> [f64; N] {
+        if self.phase == Phase::Rolling && self.friction_margin(y) <= 0.0 {
+            if let Some(a) = self.model.rolling_accel(y) {
+                let n = a[0].hypot(a[1]);
+                self.hint = [-a[0] / n, -a[1] / n];
+                self.phase = Phase::Sliding;
+                self.armed = false;
+                return self.model.to_sliding(y);
+            }
+        }
+        *y
+    }
+
+    fn stop_value(&self, e: Stop, y: &[f64; N]) -> f64 {
+        let hw = self.lane.half_width();
+        match e {
+            Stop::Pins => self.lane.length - y[1],
+            Stop::GutterRight => hw - y[0],
+            Stop::GutterLeft => hw + y[0],
+            Stop::Stall => self.model.velocity(self.phase, y)[1],
+            Stop::CellXLo => y[0] - self.cell.x_lo,
+            Stop::CellXHi => self.cell.x_hi - y[0],
+            Stop::CellYLo => y[1] - self.cell.y_lo,
+            Stop::CellYHi => self.cell.y_hi - y[1],
+            Stop::SlipZero => {
+                let u = self.slip(y);
+                u[0] * self.hint[0] + u[1] * self.hint[1]
+            }
+            Stop::SlipSmall => {
+                let u = self.slip(y);
+                u[0].hypot(u[1]) - self.slip_snap
+            }
+            Stop::FrictionLimit => self.friction_margin(y),
+        }
+    }
+
+    fn finish(&mut self, outcome: Outcome, t: f64, y: &[f64; N], stepper: &Dopri<N>) {
+        let s = &mut self.shot;
+        s.outcome = outcome;
+        s.t_end = t;
+        s.end_position = [y[0], y[1]];
+        s.n_steps = stepper.n_accepted;
+        s.n_rejected = stepper.n_rejected;
+        s.n_eval = stepper.n_eval;
+        if outcome == Outcome::Pins {
+            let v = self.model.velocity(self.phase, y);
+            let w = self.model.omega(self.phase, y);
+            let sg = self.hand.sign();
+            s.entry_board = self.lane.x_to_board(y[0], self.hand);
+            s.entry_offset = sg * y[0];
+            s.entry_angle_deg = (-sg * v[0]).atan2(v[1]).to_degrees();
+            s.entry_speed = v[0].hypot(v[1]);
+            s.entry_rev_rate_rpm = w.norm() / RADPS_PER_RPM;
+        }
+        let needs_final = self.shot.samples.as_ref().is_some_and(|smp| smp.t.last().is_none_or(|&tl| tl < t));
+        if needs_final {
+            self.record(t, y);
+        }
+    }
+}
+
+fn nan_shot(sample: bool) -> Shot {
+    Shot {
+        outcome: Outcome::Error,
+        reason: String::new(),
+        t_end: f64::NAN,
+        end_position: [f64::NAN; 2],
+        entry_board: f64::NAN,
+        entry_offset: f64::NAN,
+        entry_angle_deg: f64::NAN,
+        entry_speed: f64::NAN,
+        entry_rev_rate_rpm: f64::NAN,
+        t_roll: f64::NAN,
+        roll_distance: f64::NAN,
+        roll_board: f64::NAN,
+        breakpoint_board: f64::NAN,
+        breakpoint_distance: f64::NAN,
+        arrows_board: f64::NAN,
+        n_steps: 0,
+        n_rejected: 0,
+        n_eval: 0,
+        n_events: 0,
+        samples: if sample { Some(Samples::default()) } else { None },
+    }
+}
+
+const POSITION_STOPS: [Stop; 7] = [Stop::Pins, Stop::GutterRight, Stop::GutterLeft, Stop::CellXLo, Stop::CellXHi, Stop::CellYLo, Stop::CellYHi];
+
+fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lane, rel: &LaneRelease, hand: Hand, opts: &ShotOptions) -> Shot {
+    let y0 = model.initial_state(rel);
+    let ctl = model.control(opts.rtol, opts.h_max);
+    let cell = map.locate(rel.x, 0.0, rel.vx, rel.vy);
+    let u0 = model.slip(&y0);
+    let un = u0[0].hypot(u0[1]);
+    let mut d = Driver {
+        model,
+
+        lane,
+        hand,
+        ctl,
+        arrows_y: ft(15.0),
+        phase: Phase::Sliding,
+        cell,
+        hint: if un > 0.0 { [u0[0] / un, u0[1] / un] } else { [0.0, 1.0] },
+        shot: nan_shot(opts.sample_dt.is_some()),
+        next_sample: 0.0,
+        slip_snap: slip_snap(opts.rtol),
+        armed: un > slip_snap(opts.rtol),
+        snap_pending: None,
+    };
+    let mut y = y0;
+    if un <= 1e-12 {
+        y = d.try_roll(0.0, &y0);
+    }
+    let dt = opts.sample_dt.unwrap_or(f64::INFINITY);
+    if opts.sample_dt.is_some() {
+        d.record(0.0, &y);
+        d.next_sample = dt;
+    }
+    let mut stepper = Dopri::new(&d.segment(), 0.0, y, 0.0, &d.ctl);
+    // The breakpoint: where s·v_x turns from > 0 to ≤ 0. A ball that never moves out has it at release.
+    let s = hand.sign();
+    if s * rel.vx <= 0.0 {
+        d.shot.breakpoint_board = lane.x_to_board(rel.x, hand);
+        d.shot.breakpoint_distance = 0.0;
+    }
+    loop {
+        if stepper.n_accepted + stepper.n_rejected + d.shot.n_events >= opts.max_steps {
+            let (t, y) = (stepper.t, stepper.y);
+            d.shot.reason = format!("step limit of {} steps reached at t = {t:.4} s, {:.2} ft down the lane", opts.max_steps, y[1] / ft(1.0));
+            d.finish(Outcome::Error, t, &y, &stepper);
+            return d.shot;
+        }
+        let (t0, ystart) = (stepper.t, stepper.y);
+        if d.phase == Phase::Sliding {
+            let u = model.slip(&ystart);
+            let n = u[0].hypot(u[1]);
+            if n > 1e-13 {
+                d.hint = [u[0] / n, u[1] / n];
+            }
+        }
+        let seg = d.segment();
+        if let Err(f) = stepper.step(&seg, &d.ctl) {
+            d.shot.reason = format!("integration failed ({f:?}) at t = {t0:.4} s, {:.2} ft down the lane", ystart[1] / ft(1.0));
+            d.finish(Outcome::Error, t0, &ystart, &stepper);
+            return d.shot;
+        }
+        let dense = stepper.dense;
+        if std::env::var_os("BOWL_TRACE").is_some() { eprintln!("t {:.5} h {:.2e} phase {:?} mu {} slip {:.3e} rej {}", dense.t0, dense.h, d.phase, d.cell.mu, { let u = d.slip(&ystart); u[0].hypot(u[1]) }, stepper.n_rejected); }
+        // 1. Position events: sign scan at interior points.
+        let mut best: Option<(f64, Stop)> = None;
+        let theta_tol = (1e-12 / dense.h).min(1e-6);
+        let pos_at = |th: f64| -> [f64; N] {
+            let mut z = [0.0; N];
+            z[0] = dense.component(0, th);
+            z[1] = dense.component(1, th);
+            z
+        };
+        let mut prev = pos_at(0.0);
+        'scan: for k in 1..=POSITION_SAMPLES {
+            let th = k as f64 / POSITION_SAMPLES as f64;
+            let cur = pos_at(th);
+            for &e in &POSITION_STOPS {
+                let gb = d.stop_value(e, &cur);
+                if gb <= 0.0 {
+                    let ga = if k == 1 { d.stop_value(e, &prev).max(f64::MIN_POSITIVE) } else { d.stop_value(e, &prev) };
+                    if ga > 0.0 {
+                        let a = (k - 1) as f64 / POSITION_SAMPLES as f64;
+                        let root = locate_root(a, ga, th, gb, theta_tol, |x| d.stop_value(e, &pos_at(x)));
+                        if best.is_none_or(|(r, _)| root < r) {
+                            best = Some((root, e));
+                        }
+                    }
+                }
+            }
+            if best.is_some() {
+                break 'scan;
+            }
+            prev = cur;
+        }
+        // 2. Kinematic events, checked at the step's end (and mid-step for the friction limit).
+        let theta_max = best.map_or(1.0, |(r, _)| r);
+        let mut kin: [Option<Stop>; 3] = [Some(Stop::Stall), None, None];
+        match d.phase {
+            Phase::Sliding => {
+                kin[1] = Some(Stop::SlipZero);
+                if d.armed {
+                    kin[2] = Some(Stop::SlipSmall);
+                }
+            }
+            Phase::Rolling if model.rolling_accel(&ystart).is_some() => kin[1] = Some(Stop::FrictionLimit),
+            _ => {}
+        }
+        let mut slip_zero_found = false;
+        for e in kin.into_iter().flatten() {
+            let points: &[f64] = if e == Stop::FrictionLimit { &[0.5, 1.0] } else { &[1.0] };
+            let mut a = 0.0;
+            let mut ga = d.stop_value(e, &ystart).max(f64::MIN_POSITIVE);
+            for &b in points {
+                if a >= theta_max {
+                    break;
+                }
+                let gb = d.stop_value(e, &dense.state(b));
+                if gb <= 0.0 && ga > 0.0 {
+                    let root = locate_root(a, ga, b, gb, theta_tol, |x| d.stop_value(e, &dense.state(x)));
+                    let accept = e != Stop::SlipZero || {
+                        let speed = |th: f64| {
+                            let u = d.slip(&dense.state(th));
+                            u[0].hypot(u[1])
+                        };
+                        let scale = speed(0.0).max(speed(0.5)).max(speed(1.0));
+                        speed(root) <= SLIP_ROOT_FRACTION * scale + 1e-12
+                    };
+                    slip_zero_found |= accept && e == Stop::SlipZero;
+                    // The exact zero wins over the slip-small threshold found in the same step.
+                    let earlier = best.is_none_or(|(r, be)| root < r || (be == Stop::SlipSmall && e == Stop::SlipZero));
+                    if accept && earlier && !(e == Stop::SlipSmall && slip_zero_found) {
+                        best = Some((root, e));
+                    }
+                    break;
+                }
+                a = b;
+                ga = gb;
+            }
+        }
+        // A pending snap: this step did not find the exact zero, so roll from where the slip was small.
+        if let Some((tp, yp)) = d.snap_pending.take() {
+            if !matches!(best, Some((_, Stop::SlipZero))) && d.phase == Phase::Sliding {
+                d.shot.n_events += 1;
+                let yr = d.try_roll(tp, &yp);
+                stepper.restart(&d.segment(), tp, yr);
+                continue;
+            }
+        }
+        let theta_stop = best.map_or(1.0, |(r, _)| r);
+        // 3. Non-terminal events up to the stop: the arrows and the breakpoint.
+        if d.shot.arrows_board.is_nan() {
+            let gb = d.arrows_y - dense.component(1, theta_stop);
+            if gb <= 0.0 {
+                let ga = (d.arrows_y - ystart[1]).max(f64::MIN_POSITIVE);
+                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| d.arrows_y - dense.component(1, x));
+                d.shot.arrows_board = lane.x_to_board(dense.component(0, root), hand);
+            }
+        }
+        if d.shot.breakpoint_board.is_nan() {
+            let g = |z: &[f64; N]| s * model.velocity(d.phase, z)[0];
+            let gb = g(&dense.state(theta_stop));
+            if gb <= 0.0 {
+                let ga = g(&ystart).max(f64::MIN_POSITIVE);
+                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| g(&dense.state(x)));
+                let z = dense.state(root);
+                d.shot.breakpoint_board = lane.x_to_board(z[0], hand);
+                d.shot.breakpoint_distance = z[1];
+            }
+        }
+        let Some((theta, e)) = best else {
+            d.record_until(&stepper, stepper.t, dt);
+            if d.phase == Phase::Sliding {
+                let u = model.slip(&stepper.y);
+                let un = u[0].hypot(u[1]);
+                if un > d.slip_snap {
+                    d.armed = true;
+                } else if !d.armed && d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0 {
+                    // A slide that began at zero slip (stick-slip) and never grew past the threshold.
+                    let (te, ye) = (stepper.t, stepper.y);
+                    d.shot.n_events += 1;
+                    let yr = d.try_roll(te, &ye);
+                    stepper.restart(&d.segment(), te, yr);
+                }
+            }
+            continue;
+        };
+        // 4. Stop on the event and restart from it.
+        let te = dense.time(theta);
+        let mut ye = dense.state(theta);
+        d.record_until(&stepper, te, dt);
+        d.shot.n_events += 1;
+        match e {
+            Stop::Pins => {
+                d.finish(Outcome::Pins, te, &ye, &stepper);
+                return d.shot;
+            }
+            Stop::GutterLeft | Stop::GutterRight => {
+                d.finish(Outcome::Gutter, te, &ye, &stepper);
+                return d.shot;
+            }
+            Stop::Stall => {
+                d.finish(Outcome::Stalled, te, &ye, &stepper);
+                return d.shot;
+            }
+            Stop::CellXLo | Stop::CellXHi | Stop::CellYLo | Stop::CellYHi => {
+                let v = model.velocity(d.phase, &ye);
+                d.cell = map.locate(ye[0], ye[1], v[0], v[1]);
+                ye = d.check_roll(&ye);
+            }
+            Stop::SlipZero => ye = d.try_roll(te, &ye),
+            Stop::SlipSmall => d.snap_pending = Some((te, ye)),
+            Stop::FrictionLimit => ye = d.check_roll(&ye),
+        }
+        let seg = d.segment();
+        stepper.restart(&seg, te, ye);
+    }
+}
