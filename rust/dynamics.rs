@@ -45,6 +45,10 @@ pub trait BallModel<const N: usize>: Sync {
     /// The acceleration (m/s²) rolling needs from friction, or `None` if rolling never needs any
     /// (an isotropic ball, or the paper's straight-line rolling).
     fn rolling_accel(&self, y: &[f64; N]) -> Option<[f64; 2]>;
+    /// Whether rolling can need more friction than the lane gives (so the friction limit is checked).
+    fn rolling_needs_friction(&self) -> bool;
+    /// Bring the state back onto its manifold after a step (unit quaternion); a no-op by default.
+    fn normalize(&self, _y: &mut [f64; N]) {}
     /// Error-control settings for relative tolerance `rtol`.
     fn control(&self, rtol: f64, h_max: f64) -> Control<N>;
     /// Kinetic energy, J.
@@ -53,9 +57,16 @@ pub trait BallModel<const N: usize>: Sync {
     fn contact_momentum(&self, phase: Phase, y: &[f64; N]) -> Vector3<f64>;
 }
 
+/// |v| of a 2-vector. Plain `sqrt(x² + y²)`: libm's `hypot` guards against overflow we cannot
+/// meet (speeds are below 1e150 m/s) and costs several times more on the hot path.
+#[inline]
+pub fn norm2(v: [f64; 2]) -> f64 {
+    (v[0] * v[0] + v[1] * v[1]).sqrt()
+}
+
 #[inline]
 fn unit_or(u: [f64; 2], hint: [f64; 2]) -> [f64; 2] {
-    let n = u[0].hypot(u[1]);
+    let n = norm2(u);
     if n > SLIP_DIRECTION_FLOOR {
         [u[0] / n, u[1] / n]
     } else {
@@ -102,23 +113,23 @@ impl Rigid {
     }
 
     /// Rolling: `ω = (I(q) + m r² diag(1,1,0))⁻¹ M` and `ω̇ = −J⁻¹ (ω × I(q) ω)`.
+    ///
+    /// `J = R·(I_b + m r²)·Rᵀ − m r² ẑẑᵀ`, so `J⁻¹` follows from the diagonal body-frame inverse by
+    /// Sherman–Morrison: `J⁻¹b = A⁻¹b + m r² g (g·b)/(1 − m r² g_z)` with `A⁻¹ = R D⁻¹ Rᵀ`,
+    /// `D = I_b + m r²`, `g = A⁻¹ẑ` (≈ 100 flops, no factorisation).
     #[inline]
     fn rolling_kinematics(&self, y: &[f64; 11]) -> (Vector3<f64>, Vector3<f64>) {
         let rot = Self::rotation(y);
-        let il = self.lane_inertia(&rot);
-        let mut j = il;
         let mr2 = self.m * self.r * self.r;
-        j[(0, 0)] += mr2;
-        j[(1, 1)] += mr2;
-        match j.cholesky() {
-            Some(chol) => {
-                let w = chol.solve(&Vector3::new(y[4], y[5], y[6]));
-                let wdot = -chol.solve(&w.cross(&(il * w)));
-                (w, wdot)
-            }
-            // Only reachable with a non-finite state; NaN makes the step controller reject the step.
-            None => (Vector3::repeat(f64::NAN), Vector3::repeat(f64::NAN)),
-        }
+        let dinv = self.ib.map(|v| 1.0 / (v + mr2));
+        let a_inv = |b: &Vector3<f64>| rot * (rot.tr_mul(b)).component_mul(&dinv);
+        let g = a_inv(&Vector3::z());
+        let k = mr2 / (1.0 - mr2 * g.z);
+        let solve = |b: &Vector3<f64>| a_inv(b) + g * (k * g.dot(b));
+        let w = solve(&Vector3::new(y[4], y[5], y[6]));
+        let iw = rot * (rot.tr_mul(&w)).component_mul(&self.ib);
+        let wdot = -solve(&w.cross(&iw));
+        (w, wdot)
     }
 
     #[inline]
@@ -212,6 +223,21 @@ impl BallModel<11> for Rigid {
         z[4] = y[4] + self.m * self.r * v[1];
         z[5] = y[5] - self.m * self.r * v[0];
         z
+    }
+
+    fn rolling_needs_friction(&self) -> bool {
+        self.anisotropy > 0.0
+    }
+
+    fn normalize(&self, y: &mut [f64; 11]) {
+        // Keeps |q| = 1; for an isotropic ball q is left out of the error control and would
+        // otherwise grow without bound (RK5 amplifies a fast rotation it does not resolve).
+        let n = (y[7] * y[7] + y[8] * y[8] + y[9] * y[9] + y[10] * y[10]).sqrt();
+        if n > 0.0 && n.is_finite() {
+            for q in y.iter_mut().skip(7) {
+                *q /= n;
+            }
+        }
     }
 
     fn rolling_accel(&self, y: &[f64; 11]) -> Option<[f64; 2]> {
@@ -320,7 +346,16 @@ impl BallModel<7> for Paper {
     }
 
     fn to_rolling(&self, y: &[f64; 7]) -> [f64; 7] {
-        *y
+        // Project onto rolling keeping the angular momentum about the contact point, as the rigid
+        // model does: (I + m r² diag(1,1,0)) ω = M with I the fixed-φ inertia, v = ω × a.
+        let (c, s) = (self.cos_phi, self.sin_phi);
+        let rot = Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0);
+        let mut j = rot * Matrix3::from_diagonal(&self.i) * rot.transpose();
+        let mr2 = self.m * self.r * self.r;
+        j[(0, 0)] += mr2;
+        j[(1, 1)] += mr2;
+        let w = j.cholesky().map_or(Vector3::repeat(f64::NAN), |ch| ch.solve(&self.contact_momentum(Phase::Sliding, y)));
+        [y[0], y[1], self.r * w.y, -self.r * w.x, w.x, w.y, w.z]
     }
 
     fn to_sliding(&self, y: &[f64; 7]) -> [f64; 7] {
@@ -329,6 +364,10 @@ impl BallModel<7> for Paper {
 
     fn rolling_accel(&self, _y: &[f64; 7]) -> Option<[f64; 2]> {
         None
+    }
+
+    fn rolling_needs_friction(&self) -> bool {
+        false
     }
 
     fn control(&self, rtol: f64, h_max: f64) -> Control<7> {

@@ -175,6 +175,11 @@ impl<const N: usize> Dopri<N> {
         s
     }
 
+    /// f(t, y) at the current point.
+    pub fn derivative(&self) -> &[f64; N] {
+        &self.k1
+    }
+
     /// Restart at `(t, y)` (after an event changed the right-hand side), keeping the step-size history.
     pub fn restart<S: System<N>>(&mut self, sys: &S, t: f64, y: [f64; N]) {
         self.t = t;

@@ -2,7 +2,7 @@
 //! stopping exactly on every event (DESIGN §7), and report what a bowler and a coach look at.
 
 use crate::ball::Ball;
-use crate::dynamics::{BallModel, Paper, Phase, Rigid};
+use crate::dynamics::{norm2, BallModel, Paper, Phase, Rigid};
 use crate::error::{BowlError, Result};
 use crate::integrate::{locate_root, Control, Dopri, System};
 use crate::lane::{Hand, Lane};
@@ -112,8 +112,12 @@ pub struct Samples {
     pub vy: Vec<f64>,
     /// Angular velocity, rad/s, rows of (x, y, z).
     pub omega: Vec<[f64; 3]>,
-    /// Slip speed |u|, m/s.
-    pub slip_speed: Vec<f64>,
+    /// Slip velocity u = v + ω × c at the contact point, m/s, rows of (x, y).
+    pub slip: Vec<[f64; 2]>,
+    /// Kinetic energy, J.
+    pub energy: Vec<f64>,
+    /// Angular momentum about the contact point, kg·m²/s, rows of (x, y, z) (conserved on a flat lane).
+    pub contact_momentum: Vec<[f64; 3]>,
     /// μ under the ball.
     pub mu: Vec<f64>,
     /// Phase: 0 sliding, 1 rolling.
@@ -229,6 +233,19 @@ pub fn slip_snap(rtol: f64) -> f64 {
     (100.0 * rtol).min(1e-3)
 }
 
+/// The slip (m/s) a sliding step aimed at the predicted zero of the slip stops short by.
+///
+/// Stopping exactly on the zero would put the last stages on |u| ≈ round-off of v (≈ 1e-15 m/s),
+/// whose direction is noise, and the step would be rejected over and over. Stopping short by
+/// `u_land`, that noise tilts the friction by ≈ 1e-14/u_land rad, which must stay below the
+/// tolerance: u_land = 1e-14/rtol (clamped to [1e-9, 1e-4] m/s). The slip left is then removed by the
+/// switch to rolling, which keeps the angular momentum about the contact point (the rolling state
+/// follows from it), so the path moves by O(u_land²/(μ g)) ≤ 1e-9 m; the roll time is extrapolated
+/// to where the slip would vanish.
+pub fn landing_slip(rtol: f64) -> f64 {
+    (1e-14 / rtol).clamp(1e-9, 1e-4)
+}
+
 /// Interior points per step at which position events are checked for sign changes (so a cell
 /// entered and left within one step is caught unless the path dips in and out within 1/8 step).
 const POSITION_SAMPLES: usize = 8;
@@ -254,6 +271,12 @@ struct Driver<'a, const N: usize, M: BallModel<N>> {
     /// A slip-small event stopped the last segment here: roll from it unless the next step finds
     /// the exact zero.
     snap_pending: Option<(f64, [f64; N])>,
+    /// Slip (m/s) a step aimed at the predicted zero of the slip leaves (see [`landing_slip`]).
+    landing: f64,
+    /// Friction margin at the start of this step, when the last step's end computed it.
+    margin_start: Option<f64>,
+    /// Friction margin at the end of this step.
+    margin_end: Option<f64>,
 }
 
 impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
@@ -271,7 +294,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
     /// Friction margin while rolling: μ·g − |needed acceleration| (> 0: rolling holds).
     fn friction_margin(&self, y: &[f64; N]) -> f64 {
         match self.model.rolling_accel(y) {
-            Some(a) => self.cell.mu * G - a[0].hypot(a[1]),
+            Some(a) => self.cell.mu * G - norm2(a),
             None => f64::INFINITY,
         }
     }
@@ -290,7 +313,10 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
             s.vx.push(v[0]);
             s.vy.push(v[1]);
             s.omega.push([w.x, w.y, w.z]);
-            s.slip_speed.push(u[0].hypot(u[1]));
+            s.slip.push(u);
+            s.energy.push(self.model.energy(self.phase, y));
+            let m = self.model.contact_momentum(self.phase, y);
+            s.contact_momentum.push([m.x, m.y, m.z]);
             s.mu.push(self.cell.mu);
             s.phase.push(self.phase as u8);
         }
@@ -309,9 +335,14 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
     /// Enter rolling from a zero-slip sliding state, or stay sliding if the friction under the ball
     /// cannot hold the roll. Returns the state for the new phase.
     fn try_roll(&mut self, t: f64, y: &[f64; N]) -> [f64; N] {
+        self.try_roll_at(y, t)
+    }
+
+    /// As [`Driver::try_roll`], recording `t_zero` as the roll time.
+    fn try_roll_at(&mut self, y: &[f64; N], t_zero: f64) -> [f64; N] {
         let z = self.model.to_rolling(y);
         if self.shot.t_roll.is_nan() {
-            self.shot.t_roll = t;
+            self.shot.t_roll = t_zero;
             self.shot.roll_distance = y[1];
             self.shot.roll_board = self.lane.x_to_board(y[0], self.hand);
         }
@@ -324,7 +355,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
     fn check_roll(&mut self, y: &[f64; N]) -> [f64; N] {
         if self.phase == Phase::Rolling && self.friction_margin(y) <= 0.0 {
             if let Some(a) = self.model.rolling_accel(y) {
-                let n = a[0].hypot(a[1]);
+                let n = norm2(a);
                 self.hint = [-a[0] / n, -a[1] / n];
                 self.phase = Phase::Sliding;
                 self.armed = false;
@@ -334,13 +365,39 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
         *y
     }
 
+    /// Time until the slip would vanish at its present rate of decrease (∞ if it is not decreasing).
+    fn time_to_zero_slip(&self, y: &[f64; N], dy: &[f64; N]) -> f64 {
+        self.time_to_zero_slip_from(self.model.slip(y), y, dy)
+    }
+
+    /// As [`Driver::time_to_zero_slip`] with the slip `u` at `y` already known.
+    fn time_to_zero_slip_from(&self, u: [f64; 2], y: &[f64; N], dy: &[f64; N]) -> f64 {
+        let n = norm2(u);
+        if n <= 0.0 {
+            return f64::INFINITY;
+        }
+        let eps = 1e-4;
+        let mut z = *y;
+        for i in 0..N {
+            z[i] += eps * dy[i];
+        }
+        let u2 = self.model.slip(&z);
+        let rate = ((u2[0] - u[0]) * u[0] + (u2[1] - u[1]) * u[1]) / (n * eps);
+        if rate < 0.0 {
+            n / -rate
+        } else {
+            f64::INFINITY
+        }
+    }
+
     fn stop_value(&self, e: Stop, y: &[f64; N]) -> f64 {
         let hw = self.lane.half_width();
         match e {
             Stop::Pins => self.lane.length - y[1],
             Stop::GutterRight => hw - y[0],
             Stop::GutterLeft => hw + y[0],
-            Stop::Stall => self.model.velocity(self.phase, y)[1],
+            // v_y is state slot 3 in every model and phase (while rolling, the integrated copy).
+            Stop::Stall => y[3],
             Stop::CellXLo => y[0] - self.cell.x_lo,
             Stop::CellXHi => self.cell.x_hi - y[0],
             Stop::CellYLo => y[1] - self.cell.y_lo,
@@ -351,7 +408,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
             }
             Stop::SlipSmall => {
                 let u = self.slip(y);
-                u[0].hypot(u[1]) - self.slip_snap
+                norm2(u) - self.slip_snap
             }
             Stop::FrictionLimit => self.friction_margin(y),
         }
@@ -372,7 +429,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
             s.entry_board = self.lane.x_to_board(y[0], self.hand);
             s.entry_offset = sg * y[0];
             s.entry_angle_deg = (-sg * v[0]).atan2(v[1]).to_degrees();
-            s.entry_speed = v[0].hypot(v[1]);
+            s.entry_speed = norm2(v);
             s.entry_rev_rate_rpm = w.norm() / RADPS_PER_RPM;
         }
         let needs_final = self.shot.samples.as_ref().is_some_and(|smp| smp.t.last().is_none_or(|&tl| tl < t));
@@ -407,14 +464,13 @@ fn nan_shot(sample: bool) -> Shot {
     }
 }
 
-const POSITION_STOPS: [Stop; 7] = [Stop::Pins, Stop::GutterRight, Stop::GutterLeft, Stop::CellXLo, Stop::CellXHi, Stop::CellYLo, Stop::CellYHi];
 
 fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lane, rel: &LaneRelease, hand: Hand, opts: &ShotOptions) -> Shot {
     let y0 = model.initial_state(rel);
     let ctl = model.control(opts.rtol, opts.h_max);
     let cell = map.locate(rel.x, 0.0, rel.vx, rel.vy);
     let u0 = model.slip(&y0);
-    let un = u0[0].hypot(u0[1]);
+    let un = norm2(u0);
     let mut d = Driver {
         model,
 
@@ -430,6 +486,9 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
         slip_snap: slip_snap(opts.rtol),
         armed: un > slip_snap(opts.rtol),
         snap_pending: None,
+        landing: landing_slip(opts.rtol),
+        margin_start: None,
+        margin_end: None,
     };
     let mut y = y0;
     if un <= 1e-12 {
@@ -455,51 +514,81 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
             return d.shot;
         }
         let (t0, ystart) = (stepper.t, stepper.y);
-        if d.phase == Phase::Sliding {
-            let u = model.slip(&ystart);
-            let n = u[0].hypot(u[1]);
-            if n > 1e-13 {
-                d.hint = [u[0] / n, u[1] / n];
-            }
+        d.margin_start = d.margin_end.take();
+        let u_start = d.slip(&ystart);
+        let slip_start = norm2(u_start);
+        if d.phase == Phase::Sliding && slip_start > 1e-13 {
+            d.hint = [u_start[0] / slip_start, u_start[1] / slip_start];
         }
         let seg = d.segment();
-        if let Err(f) = stepper.step(&seg, &d.ctl) {
+        // While sliding, end the step where the slip is predicted to vanish, so the step does not
+        // straddle the kink of u/|u| (an isotropic ball's slip falls linearly: the prediction is exact).
+        let mut ctl = d.ctl;
+        let mut capped_at_zero = false;
+        if d.phase == Phase::Sliding {
+            let tz = d.time_to_zero_slip_from(u_start, &ystart, stepper.derivative()) * (1.0 - d.landing / slip_start.max(f64::MIN_POSITIVE));
+            if tz < stepper.h.min(ctl.h_max) {
+                ctl.h_max = tz;
+                capped_at_zero = true;
+            }
+        }
+        if let Err(f) = stepper.step(&seg, &ctl) {
             d.shot.reason = format!("integration failed ({f:?}) at t = {t0:.4} s, {:.2} ft down the lane", ystart[1] / ft(1.0));
             d.finish(Outcome::Error, t0, &ystart, &stepper);
             return d.shot;
         }
-        let dense = stepper.dense;
-        if std::env::var_os("BOWL_TRACE").is_some() { eprintln!("t {:.5} h {:.2e} phase {:?} mu {} slip {:.3e} rej {}", dense.t0, dense.h, d.phase, d.cell.mu, { let u = d.slip(&ystart); u[0].hypot(u[1]) }, stepper.n_rejected); }
-        // 1. Position events: sign scan at interior points.
+        model.normalize(&mut stepper.y);
+        let dense = &stepper.dense;
+        // 1. Position events: sign scan of x and y at interior points. Only x can turn back within
+        // a step (y increases while the ball goes down the lane), so y is checked at the end only.
         let mut best: Option<(f64, Stop)> = None;
         let theta_tol = (1e-12 / dense.h).min(1e-6);
-        let pos_at = |th: f64| -> [f64; N] {
-            let mut z = [0.0; N];
-            z[0] = dense.component(0, th);
-            z[1] = dense.component(1, th);
-            z
+        let pos_value = |e: Stop, x: f64, y: f64| -> f64 {
+            let hw = lane.half_width();
+            match e {
+                Stop::Pins => lane.length - y,
+                Stop::GutterRight => hw - x,
+                Stop::GutterLeft => hw + x,
+                Stop::CellXLo => x - d.cell.x_lo,
+                Stop::CellXHi => d.cell.x_hi - x,
+                Stop::CellYLo => y - d.cell.y_lo,
+                _ => d.cell.y_hi - y,
+            }
         };
-        let mut prev = pos_at(0.0);
-        'scan: for k in 1..=POSITION_SAMPLES {
+        let y_end = stepper.y[1];
+        for e in [Stop::Pins, Stop::CellYLo, Stop::CellYHi] {
+            let gb = pos_value(e, 0.0, y_end);
+            if gb <= 0.0 {
+                let ga = pos_value(e, 0.0, ystart[1]).max(f64::MIN_POSITIVE);
+                let root = locate_root(0.0, ga, 1.0, gb, theta_tol, |t| pos_value(e, 0.0, dense.component(1, t)));
+                if best.is_none_or(|(r, _)| root < r) {
+                    best = Some((root, e));
+                }
+            }
+        }
+        let x_stops = [Stop::GutterRight, Stop::GutterLeft, Stop::CellXLo, Stop::CellXHi];
+        let mut x_prev = ystart[0];
+        for k in 1..=POSITION_SAMPLES {
             let th = k as f64 / POSITION_SAMPLES as f64;
-            let cur = pos_at(th);
-            for &e in &POSITION_STOPS {
-                let gb = d.stop_value(e, &cur);
+            if best.is_some_and(|(r, _)| r < th - 1.0 / POSITION_SAMPLES as f64) {
+                break;
+            }
+            let x = if k == POSITION_SAMPLES { stepper.y[0] } else { dense.component(0, th) };
+            for e in x_stops {
+                let gb = pos_value(e, x, 0.0);
                 if gb <= 0.0 {
-                    let ga = if k == 1 { d.stop_value(e, &prev).max(f64::MIN_POSITIVE) } else { d.stop_value(e, &prev) };
+                    let ga = pos_value(e, x_prev, 0.0);
+                    let ga = if k == 1 { ga.max(f64::MIN_POSITIVE) } else { ga };
                     if ga > 0.0 {
                         let a = (k - 1) as f64 / POSITION_SAMPLES as f64;
-                        let root = locate_root(a, ga, th, gb, theta_tol, |x| d.stop_value(e, &pos_at(x)));
+                        let root = locate_root(a, ga, th, gb, theta_tol, |t| pos_value(e, dense.component(0, t), 0.0));
                         if best.is_none_or(|(r, _)| root < r) {
                             best = Some((root, e));
                         }
                     }
                 }
             }
-            if best.is_some() {
-                break 'scan;
-            }
-            prev = cur;
+            x_prev = x;
         }
         // 2. Kinematic events, checked at the step's end (and mid-step for the friction limit).
         let theta_max = best.map_or(1.0, |(r, _)| r);
@@ -511,25 +600,32 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
                     kin[2] = Some(Stop::SlipSmall);
                 }
             }
-            Phase::Rolling if model.rolling_accel(&ystart).is_some() => kin[1] = Some(Stop::FrictionLimit),
+            Phase::Rolling if model.rolling_needs_friction() => kin[1] = Some(Stop::FrictionLimit),
             _ => {}
         }
         let mut slip_zero_found = false;
         for e in kin.into_iter().flatten() {
             let points: &[f64] = if e == Stop::FrictionLimit { &[0.5, 1.0] } else { &[1.0] };
             let mut a = 0.0;
-            let mut ga = d.stop_value(e, &ystart).max(f64::MIN_POSITIVE);
+            let mut ga = match (e, d.margin_start) {
+                (Stop::FrictionLimit, Some(m)) => m,
+                _ => d.stop_value(e, &ystart),
+            }
+            .max(f64::MIN_POSITIVE);
             for &b in points {
                 if a >= theta_max {
                     break;
                 }
-                let gb = d.stop_value(e, &dense.state(b));
+                let gb = d.stop_value(e, &if b == 1.0 { stepper.y } else { dense.state(b) });
+                if e == Stop::FrictionLimit && b == 1.0 {
+                    d.margin_end = Some(gb);
+                }
                 if gb <= 0.0 && ga > 0.0 {
                     let root = locate_root(a, ga, b, gb, theta_tol, |x| d.stop_value(e, &dense.state(x)));
                     let accept = e != Stop::SlipZero || {
                         let speed = |th: f64| {
                             let u = d.slip(&dense.state(th));
-                            u[0].hypot(u[1])
+                            norm2(u)
                         };
                         let scale = speed(0.0).max(speed(0.5)).max(speed(1.0));
                         speed(root) <= SLIP_ROOT_FRACTION * scale + 1e-12
@@ -551,6 +647,7 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
             if !matches!(best, Some((_, Stop::SlipZero))) && d.phase == Phase::Sliding {
                 d.shot.n_events += 1;
                 let yr = d.try_roll(tp, &yp);
+                d.margin_end = None;
                 stepper.restart(&d.segment(), tp, yr);
                 continue;
             }
@@ -566,28 +663,32 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
             }
         }
         if d.shot.breakpoint_board.is_nan() {
-            let g = |z: &[f64; N]| s * model.velocity(d.phase, z)[0];
-            let gb = g(&dense.state(theta_stop));
+            // v_x is state slot 2 in every model and phase (while rolling, the integrated copy).
+            let gb = s * dense.component(2, theta_stop);
             if gb <= 0.0 {
-                let ga = g(&ystart).max(f64::MIN_POSITIVE);
-                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| g(&dense.state(x)));
-                let z = dense.state(root);
-                d.shot.breakpoint_board = lane.x_to_board(z[0], hand);
-                d.shot.breakpoint_distance = z[1];
+                let ga = (s * ystart[2]).max(f64::MIN_POSITIVE);
+                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| s * dense.component(2, x));
+                d.shot.breakpoint_board = lane.x_to_board(dense.component(0, root), hand);
+                d.shot.breakpoint_distance = dense.component(1, root);
             }
         }
         let Some((theta, e)) = best else {
             d.record_until(&stepper, stepper.t, dt);
             if d.phase == Phase::Sliding {
                 let u = model.slip(&stepper.y);
-                let un = u[0].hypot(u[1]);
-                if un > d.slip_snap {
+                let un = norm2(u);
+                let landed = capped_at_zero && un <= 2.0 * d.landing;
+                if un > d.slip_snap && !landed {
                     d.armed = true;
-                } else if !d.armed && d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0 {
-                    // A slide that began at zero slip (stick-slip) and never grew past the threshold.
+                } else if landed || d.armed || d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0 {
+                    // The step ended where the slip vanished (the predicted zero), or a slide that
+                    // began at zero slip (stick-slip) never grew past the threshold and can roll again.
                     let (te, ye) = (stepper.t, stepper.y);
                     d.shot.n_events += 1;
-                    let yr = d.try_roll(te, &ye);
+                    // The slip left would vanish at its present rate: that is when the ball rolls.
+                    let t_zero = te + d.time_to_zero_slip(&ye, stepper.derivative()).min(stepper.h);
+                    let yr = d.try_roll_at(&ye, t_zero);
+                    d.margin_end = None;
                     stepper.restart(&d.segment(), te, yr);
                 }
             }
@@ -621,6 +722,7 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
             Stop::FrictionLimit => ye = d.check_roll(&ye),
         }
         let seg = d.segment();
+        d.margin_end = None;
         stepper.restart(&seg, te, ye);
     }
 }

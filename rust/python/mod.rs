@@ -1,1 +1,496 @@
+//! Python bindings (feature `python`): the only place pyo3 and numpy appear. Engine errors become
+//! `bowlcore.BowlcoreError` (a `ValueError`); every long call runs with the GIL released.
 
+use crate::error::BowlError;
+use crate::lane::{Hand, Lane};
+use crate::pattern::{OilPattern, Zone};
+use crate::release::Release;
+use crate::shot::{self, ModelKind, ShotOptions};
+use crate::units::{M_PER_FT, M_PER_IN};
+use crate::Ball;
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+pyo3::create_exception!(
+    bowlcore,
+    BowlcoreError,
+    PyValueError,
+    "Invalid input to bowlcore: the message names the parameter, its value and what is allowed."
+);
+
+fn err(e: BowlError) -> PyErr {
+    BowlcoreError::new_err(e.to_string())
+}
+
+fn lane_or_default(lane: Option<PyRef<'_, PyLane>>) -> Lane {
+    lane.map(|l| l.inner).unwrap_or_default()
+}
+
+/// A bowling ball (SI units). USBC core numbers: `rg` is the low radius of gyration,
+/// `diff = RG_high − RG_low`, `int_diff = RG_high − RG_intermediate`.
+#[pyclass(name = "Ball", module = "bowlcore", frozen)]
+#[derive(Clone)]
+pub struct PyBall {
+    inner: Ball,
+}
+
+#[pymethods]
+impl PyBall {
+    #[new]
+    #[pyo3(signature = (mass, radius, rg, diff, int_diff = 0.0))]
+    fn new(mass: f64, radius: f64, rg: f64, diff: f64, int_diff: f64) -> PyResult<Self> {
+        Ball::new(mass, radius, rg, diff, int_diff).map(|inner| PyBall { inner }).map_err(err)
+    }
+
+    /// A ball from bowler units: weight (lb), RG and differentials (in), diameter (in).
+    #[staticmethod]
+    #[pyo3(signature = (weight_lb, rg_in, diff_in, int_diff_in = 0.0, diameter_in = 8.55))]
+    fn from_bowler(weight_lb: f64, rg_in: f64, diff_in: f64, int_diff_in: f64, diameter_in: f64) -> PyResult<Self> {
+        Ball::from_bowler(weight_lb, rg_in, diff_in, int_diff_in, diameter_in).map(|inner| PyBall { inner }).map_err(err)
+    }
+
+    /// The seed paper's ball: 6.8 kg, r 10.85 cm, RG 6.35 cm, diff 0.1 cm, int_diff 0.
+    #[staticmethod]
+    fn paper() -> Self {
+        PyBall { inner: Ball::paper() }
+    }
+
+    /// Mass, kg.
+    #[getter]
+    fn mass(&self) -> f64 {
+        self.inner.mass
+    }
+    /// Radius, m.
+    #[getter]
+    fn radius(&self) -> f64 {
+        self.inner.radius
+    }
+    /// Low radius of gyration, m.
+    #[getter]
+    fn rg(&self) -> f64 {
+        self.inner.rg
+    }
+    /// Differential RG_high − RG_low, m.
+    #[getter]
+    fn diff(&self) -> f64 {
+        self.inner.diff
+    }
+    /// Intermediate differential RG_high − RG_intermediate, m.
+    #[getter]
+    fn int_diff(&self) -> f64 {
+        self.inner.int_diff
+    }
+    /// Weight, lb.
+    #[getter]
+    fn weight_lb(&self) -> f64 {
+        self.inner.mass / crate::units::KG_PER_LB
+    }
+    /// RG, in.
+    #[getter]
+    fn rg_in(&self) -> f64 {
+        self.inner.rg / M_PER_IN
+    }
+    /// Differential, in.
+    #[getter]
+    fn diff_in(&self) -> f64 {
+        self.inner.diff / M_PER_IN
+    }
+    /// Intermediate differential, in.
+    #[getter]
+    fn int_diff_in(&self) -> f64 {
+        self.inner.int_diff / M_PER_IN
+    }
+    /// Diameter, in.
+    #[getter]
+    fn diameter_in(&self) -> f64 {
+        2.0 * self.inner.radius / M_PER_IN
+    }
+    /// USBC principal moments (kg·m²) on the body axes (x: high, y: low, z: intermediate).
+    #[getter]
+    fn principal_inertia(&self) -> (f64, f64, f64) {
+        let i = self.inner.principal_inertia();
+        (i.x, i.y, i.z)
+    }
+    /// The paper's principal moments (kg·m²): `m(RG+Diff)²`, `m·RG²`, `m(RG+Diff+IntDiff)²`.
+    #[getter]
+    fn paper_inertia(&self) -> (f64, f64, f64) {
+        let i = self.inner.paper_inertia();
+        (i.x, i.y, i.z)
+    }
+    fn __repr__(&self) -> String {
+        let b = &self.inner;
+        format!("Ball(mass={}, radius={}, rg={}, diff={}, int_diff={})", b.mass, b.radius, b.rg, b.diff, b.int_diff)
+    }
+}
+
+/// A release in the bowler's hand frame (the lane frame for a right-hander, its mirror image for a
+/// left-hander): board (bowler's count), launch angle (deg, + toward the hand-side gutter), speed
+/// (m/s), angular velocity (rad/s).
+#[pyclass(name = "Release", module = "bowlcore", frozen)]
+#[derive(Clone)]
+pub struct PyRelease {
+    inner: Release,
+}
+
+fn omega3(omega: Vec<f64>) -> PyResult<[f64; 3]> {
+    <[f64; 3]>::try_from(omega.as_slice()).map_err(|_| {
+        err(BowlError::InvalidShape { name: "omega".into(), got: format!("length {}", omega.len()), expected: "3 numbers (rad/s)".into() })
+    })
+}
+
+#[pymethods]
+impl PyRelease {
+    #[new]
+    #[pyo3(signature = (board, angle_deg, speed, omega, hand = "right", core_angle_deg = 0.0))]
+    fn new(board: f64, angle_deg: f64, speed: f64, omega: Vec<f64>, hand: &str, core_angle_deg: f64) -> PyResult<Self> {
+        let hand = Hand::parse(hand).map_err(err)?;
+        Release::new(board, angle_deg, speed, omega3(omega)?, hand, core_angle_deg).map(|inner| PyRelease { inner }).map_err(err)
+    }
+
+    /// A release in bowler units: speed (mph), rev rate (rpm), axis rotation and tilt (deg) relative
+    /// to the launch direction.
+    #[staticmethod]
+    #[pyo3(signature = (board, angle_deg, speed_mph, rev_rate_rpm, axis_rotation_deg, axis_tilt_deg, hand = "right", core_angle_deg = 0.0))]
+    #[allow(clippy::too_many_arguments)]
+    fn from_bowler(
+        board: f64,
+        angle_deg: f64,
+        speed_mph: f64,
+        rev_rate_rpm: f64,
+        axis_rotation_deg: f64,
+        axis_tilt_deg: f64,
+        hand: &str,
+        core_angle_deg: f64,
+    ) -> PyResult<Self> {
+        let hand = Hand::parse(hand).map_err(err)?;
+        Release::from_bowler(board, angle_deg, speed_mph, rev_rate_rpm, axis_rotation_deg, axis_tilt_deg, hand, core_angle_deg)
+            .map(|inner| PyRelease { inner })
+            .map_err(err)
+    }
+
+    /// The seed paper's release (8 m/s, ω = (−30, −30, 10) rad/s, right hand) on `board` at `angle_deg`.
+    #[staticmethod]
+    #[pyo3(signature = (board = 11.5, angle_deg = 1.8))]
+    fn paper(board: f64, angle_deg: f64) -> PyResult<Self> {
+        let p = Release::paper(board, angle_deg);
+        Release::new(board, angle_deg, p.speed, p.omega.into(), Hand::Right, 0.0).map(|inner| PyRelease { inner }).map_err(err)
+    }
+
+    /// A copy with another board and/or launch angle.
+    #[pyo3(signature = (board = None, angle_deg = None))]
+    fn with_line(&self, board: Option<f64>, angle_deg: Option<f64>) -> PyResult<Self> {
+        let r = self.inner;
+        Release::new(board.unwrap_or(r.board), angle_deg.unwrap_or(r.angle_deg), r.speed, r.omega.into(), r.hand, r.core_angle_deg)
+            .map(|inner| PyRelease { inner })
+            .map_err(err)
+    }
+
+    /// Starting board (bowler's count).
+    #[getter]
+    fn board(&self) -> f64 {
+        self.inner.board
+    }
+    /// Launch angle, degrees (+ toward the hand-side gutter).
+    #[getter]
+    fn angle_deg(&self) -> f64 {
+        self.inner.angle_deg
+    }
+    /// Speed, m/s.
+    #[getter]
+    fn speed(&self) -> f64 {
+        self.inner.speed
+    }
+    /// Angular velocity in the hand frame, rad/s.
+    #[getter]
+    fn omega(&self) -> (f64, f64, f64) {
+        let w = self.inner.omega;
+        (w.x, w.y, w.z)
+    }
+    /// "right" or "left".
+    #[getter]
+    fn hand(&self) -> &'static str {
+        self.inner.hand.name()
+    }
+    /// The paper's φ (deg): low-RG axis angle from the lane's y axis at release.
+    #[getter]
+    fn core_angle_deg(&self) -> f64 {
+        self.inner.core_angle_deg
+    }
+    /// Speed, mph.
+    #[getter]
+    fn speed_mph(&self) -> f64 {
+        self.inner.bowler_spin().speed_mph
+    }
+    /// Rev rate, rpm.
+    #[getter]
+    fn rev_rate_rpm(&self) -> f64 {
+        self.inner.bowler_spin().rev_rate_rpm
+    }
+    /// Axis rotation, degrees, relative to the launch direction (0 forward roll, 90 side roll).
+    #[getter]
+    fn axis_rotation_deg(&self) -> f64 {
+        self.inner.bowler_spin().axis_rotation_deg
+    }
+    /// Axis tilt, degrees above horizontal.
+    #[getter]
+    fn axis_tilt_deg(&self) -> f64 {
+        self.inner.bowler_spin().axis_tilt_deg
+    }
+    fn __repr__(&self) -> String {
+        let r = &self.inner;
+        format!(
+            "Release(board={}, angle_deg={}, speed={}, omega=({}, {}, {}), hand={:?})",
+            r.board,
+            r.angle_deg,
+            r.speed,
+            r.omega.x,
+            r.omega.y,
+            r.omega.z,
+            r.hand.name()
+        )
+    }
+}
+
+/// Lane geometry (USBC default: 60 ft to the head pin, 39 boards, 41.5 in wide).
+#[pyclass(name = "Lane", module = "bowlcore", frozen)]
+#[derive(Clone)]
+pub struct PyLane {
+    inner: Lane,
+}
+
+#[pymethods]
+impl PyLane {
+    #[new]
+    #[pyo3(signature = (length_ft = 60.0, boards = 39, width_in = 41.5))]
+    fn new(length_ft: f64, boards: i64, width_in: f64) -> PyResult<Self> {
+        if !(1..=1000).contains(&boards) {
+            return Err(err(BowlError::invalid("boards", boards, "must be in [1, 1000]")));
+        }
+        crate::error::positive("width_in", width_in).map_err(err)?;
+        crate::error::positive("length_ft", length_ft).map_err(err)?;
+        Lane::new(length_ft * M_PER_FT, boards as u32, width_in * M_PER_IN / boards as f64).map(|inner| PyLane { inner }).map_err(err)
+    }
+    /// The seed paper's lane: 39 boards of 2.74 cm.
+    #[staticmethod]
+    fn paper() -> Self {
+        PyLane { inner: Lane::paper() }
+    }
+    /// Foul line to head pin, m.
+    #[getter]
+    fn length(&self) -> f64 {
+        self.inner.length
+    }
+    /// Foul line to head pin, ft.
+    #[getter]
+    fn length_ft(&self) -> f64 {
+        self.inner.length / M_PER_FT
+    }
+    /// Number of boards.
+    #[getter]
+    fn boards(&self) -> u32 {
+        self.inner.boards
+    }
+    /// Board width, m.
+    #[getter]
+    fn board_width(&self) -> f64 {
+        self.inner.board_width
+    }
+    /// Width, m.
+    #[getter]
+    fn width(&self) -> f64 {
+        self.inner.width()
+    }
+    /// Lane-frame x (m; 0 at the centre board, + toward the right gutter) of a ball on `board`.
+    #[pyo3(signature = (board, hand = "right"))]
+    fn board_to_x(&self, board: f64, hand: &str) -> PyResult<f64> {
+        Ok(self.inner.board_to_x(board, Hand::parse(hand).map_err(err)?))
+    }
+    /// Board (bowler's count) of a ball centred at lane-frame `x` (m).
+    #[pyo3(signature = (x, hand = "right"))]
+    fn x_to_board(&self, x: f64, hand: &str) -> PyResult<f64> {
+        Ok(self.inner.x_to_board(x, Hand::parse(hand).map_err(err)?))
+    }
+    fn __repr__(&self) -> String {
+        format!("Lane(length_ft={}, boards={}, width_in={})", self.length_ft(), self.inner.boards, self.inner.width() / M_PER_IN)
+    }
+}
+
+/// An oil pattern as friction zones or a friction grid; boards count from the right gutter.
+#[pyclass(name = "OilPattern", module = "bowlcore", frozen)]
+#[derive(Clone)]
+pub struct PyOilPattern {
+    inner: OilPattern,
+}
+
+fn integral_board(name: String, v: f64) -> PyResult<u32> {
+    if v.is_finite() && v.fract() == 0.0 && (1.0..=1000.0).contains(&v) {
+        Ok(v as u32)
+    } else {
+        Err(err(BowlError::invalid(name, v, "must be a whole board number >= 1")))
+    }
+}
+
+#[pymethods]
+impl PyOilPattern {
+    /// A pattern from zones `(first_board, last_board, start_ft, end_ft, mu)`: boards inclusive,
+    /// counted from the right gutter; distances in feet from the foul line; dry μ elsewhere.
+    #[staticmethod]
+    #[pyo3(signature = (zones, dry_mu = 0.2, name = "custom", lane = None))]
+    fn from_zones(zones: Vec<Vec<f64>>, dry_mu: f64, name: &str, lane: Option<PyRef<'_, PyLane>>) -> PyResult<Self> {
+        let lane = lane_or_default(lane);
+        let mut zs = Vec::with_capacity(zones.len());
+        for (i, z) in zones.iter().enumerate() {
+            if z.len() != 5 {
+                return Err(err(BowlError::InvalidShape {
+                    name: format!("zones[{i}]"),
+                    got: format!("{} numbers", z.len()),
+                    expected: "(first_board, last_board, start_ft, end_ft, mu)".into(),
+                }));
+            }
+            zs.push(Zone {
+                first_board: integral_board(format!("zones[{i}].first_board"), z[0])?,
+                last_board: integral_board(format!("zones[{i}].last_board"), z[1])?,
+                start_ft: z[2],
+                end_ft: z[3],
+                mu: z[4],
+            });
+        }
+        OilPattern::from_zones(name, &zs, dry_mu, &lane).map(|inner| PyOilPattern { inner }).map_err(err)
+    }
+
+    /// A pattern from a grid `mu[row, board]`: rows of `foot_step` ft from the foul line, one column
+    /// per board with board 1 (right gutter) first; dry beyond the last row.
+    #[staticmethod]
+    #[pyo3(signature = (mu, dry_mu = 0.2, foot_step = 1.0, name = "grid", lane = None))]
+    fn from_grid(py: Python<'_>, mu: &Bound<'_, PyAny>, dry_mu: f64, foot_step: f64, name: &str, lane: Option<PyRef<'_, PyLane>>) -> PyResult<Self> {
+        let lane = lane_or_default(lane);
+        let np = py.import("numpy")?;
+        let arr = np.call_method1("asarray", (mu, np.getattr("float64")?))?;
+        let arr = arr.cast_into::<numpy::PyArrayDyn<f64>>().map_err(|e| PyErr::from(e))?;
+        let shape = arr.shape().to_vec();
+        if shape.len() != 2 {
+            return Err(err(BowlError::InvalidShape {
+                name: "mu".into(),
+                got: format!("{shape:?}"),
+                expected: format!("a 2-D array (n_rows, {})", lane.boards),
+            }));
+        }
+        let data: Vec<f64> = arr.readonly().as_array().iter().copied().collect();
+        OilPattern::from_grid(name, &data, shape[0], shape[1], foot_step, dry_mu, &lane).map(|inner| PyOilPattern { inner }).map_err(err)
+    }
+
+    /// Name.
+    #[getter]
+    fn name(&self) -> &str {
+        &self.inner.name
+    }
+    /// Friction outside the zones.
+    #[getter]
+    fn dry_mu(&self) -> f64 {
+        self.inner.dry_mu
+    }
+    /// Boards of the lane the pattern was written for.
+    #[getter]
+    fn boards(&self) -> u32 {
+        self.inner.boards
+    }
+    /// Where the last friction change down the lane is, ft.
+    #[getter]
+    fn length_ft(&self) -> f64 {
+        self.inner.length_ft()
+    }
+    /// The zones `(first_board, last_board, start_ft, end_ft, mu)` (empty for a grid pattern).
+    #[getter]
+    fn zones(&self) -> Vec<(u32, u32, f64, f64, f64)> {
+        self.inner.zones.iter().map(|z| (z.first_board, z.last_board, z.start_ft, z.end_ft, z.mu)).collect()
+    }
+    /// μ at boards (continuous, from the right gutter: board b spans [b − 1, b]) and distances (ft).
+    fn mu_at<'py>(&self, py: Python<'py>, board: PyReadonlyArray1<'py, f64>, feet: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let (b, f) = (board.as_slice()?, feet.as_slice()?);
+        if b.len() != f.len() {
+            return Err(err(BowlError::InvalidShape { name: "feet".into(), got: format!("length {}", f.len()), expected: format!("length of board ({})", b.len()) }));
+        }
+        Ok(b.iter().zip(f).map(|(&b, &f)| self.inner.mu_at_board_ft(b, f)).collect::<Vec<_>>().into_pyarray(py))
+    }
+    fn __repr__(&self) -> String {
+        format!("OilPattern(name={:?}, length_ft={}, dry_mu={})", self.inner.name, self.inner.length_ft(), self.inner.dry_mu)
+    }
+}
+
+/// Simulate one shot; returns a dict of metrics and sampled arrays (see `bowlcore.Shot`).
+#[pyfunction]
+#[pyo3(signature = (ball, pattern, release, *, model = "rigid", lane = None, rtol = 1e-8, sample_dt = Some(0.01), max_steps = 20000, h_max = 0.25))]
+#[allow(clippy::too_many_arguments)]
+fn simulate<'py>(
+    py: Python<'py>,
+    ball: PyRef<'py, PyBall>,
+    pattern: PyRef<'py, PyOilPattern>,
+    release: PyRef<'py, PyRelease>,
+    model: &str,
+    lane: Option<PyRef<'py, PyLane>>,
+    rtol: f64,
+    sample_dt: Option<f64>,
+    max_steps: i64,
+    h_max: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let model = ModelKind::parse(model).map_err(err)?;
+    if max_steps < 1 {
+        return Err(err(BowlError::invalid("max_steps", max_steps, "must be >= 1")));
+    }
+    let lane = lane_or_default(lane);
+    let opts = ShotOptions { model, rtol, h_max, max_steps: max_steps as u64, sample_dt };
+    let (b, p, r) = (ball.inner, pattern.inner.clone(), release.inner);
+    let shot = py.detach(move || shot::simulate(&b, &p, &r, &lane, &opts)).map_err(err)?;
+    let d = PyDict::new(py);
+    d.set_item("outcome", shot.outcome.name())?;
+    d.set_item("reason", &shot.reason)?;
+    for (k, v) in [
+        ("t_end", shot.t_end),
+        ("entry_board", shot.entry_board),
+        ("entry_offset_m", shot.entry_offset),
+        ("entry_angle_deg", shot.entry_angle_deg),
+        ("entry_speed", shot.entry_speed),
+        ("entry_rev_rate_rpm", shot.entry_rev_rate_rpm),
+        ("t_roll", shot.t_roll),
+        ("roll_distance_m", shot.roll_distance),
+        ("roll_board", shot.roll_board),
+        ("breakpoint_board", shot.breakpoint_board),
+        ("breakpoint_distance_m", shot.breakpoint_distance),
+        ("arrows_board", shot.arrows_board),
+    ] {
+        d.set_item(k, v)?;
+    }
+    d.set_item("end_position_m", (shot.end_position[0], shot.end_position[1]))?;
+    d.set_item("n_steps", shot.n_steps)?;
+    d.set_item("n_rejected", shot.n_rejected)?;
+    d.set_item("n_eval", shot.n_eval)?;
+    d.set_item("n_events", shot.n_events)?;
+    if let Some(s) = shot.samples {
+        let n = s.t.len();
+        d.set_item("t", s.t.into_pyarray(py))?;
+        d.set_item("x", s.x.into_pyarray(py))?;
+        d.set_item("y", s.y.into_pyarray(py))?;
+        d.set_item("vx", s.vx.into_pyarray(py))?;
+        d.set_item("vy", s.vy.into_pyarray(py))?;
+        let rows3 = |v: Vec<[f64; 3]>| Array2::from_shape_vec((n, 3), v.into_iter().flatten().collect()).map_err(|e| PyValueError::new_err(e.to_string()));
+        let u = Array2::from_shape_vec((n, 2), s.slip.iter().flatten().copied().collect()).map_err(|e| PyValueError::new_err(e.to_string()))?;
+        d.set_item("slip_speed", s.slip.iter().map(|u| crate::dynamics::norm2(*u)).collect::<Vec<_>>().into_pyarray(py))?;
+        d.set_item("slip", u.into_pyarray(py))?;
+        d.set_item("energy", s.energy.into_pyarray(py))?;
+        d.set_item("omega", rows3(s.omega)?.into_pyarray(py))?;
+        d.set_item("contact_momentum", rows3(s.contact_momentum)?.into_pyarray(py))?;
+        d.set_item("mu", s.mu.into_pyarray(py))?;
+        d.set_item("phase", s.phase.into_pyarray(py))?;
+    }
+    Ok(d)
+}
+
+/// The compiled core of bowlcore.
+#[pymodule]
+mod _core {
+    #[pymodule_export]
+    use super::{simulate, BowlcoreError, PyBall, PyLane, PyOilPattern, PyRelease};
+}

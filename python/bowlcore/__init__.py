@@ -1,0 +1,29 @@
+"""bowlcore: a physics engine and targeting tool for ten-pin bowling.
+
+A ball (:class:`Ball`) released (:class:`Release`) on a lane (:class:`Lane`) with an oil pattern
+(:class:`OilPattern`, or a preset from :mod:`bowlcore.patterns`) is simulated by :func:`simulate`,
+which returns a :class:`Shot`. SI units inside; bowler units (lb, in, mph, rpm, ft, boards) where the
+names say so. Conventions: boards are counted from the gutter on the bowling hand's side (20 is the
+centre, 17.5 the pocket); launch angles are degrees from the lane's axis, positive toward the
+hand-side gutter; entry angles are positive moving back into the pocket.
+"""
+
+from __future__ import annotations
+
+from . import patterns
+from ._core import Ball, BowlcoreError, Lane, OilPattern, Release
+from .shot import PHASES, Shot, simulate
+
+__all__ = [
+    "Ball",
+    "BowlcoreError",
+    "Lane",
+    "OilPattern",
+    "PHASES",
+    "Release",
+    "Shot",
+    "patterns",
+    "simulate",
+]
+
+__version__ = "0.1.0"

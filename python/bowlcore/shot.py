@@ -1,0 +1,201 @@
+"""`simulate()` and the `Shot` it returns."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Optional
+
+import numpy as np
+from numpy.typing import NDArray
+
+from . import _core
+from ._core import Ball, Lane, OilPattern, Release
+
+__all__ = ["Shot", "simulate", "PHASES"]
+
+#: Names of the codes in :attr:`Shot.phase`.
+PHASES = ("sliding", "rolling")
+
+_FT = 0.3048
+_MPH = 0.44704
+
+
+@dataclass(frozen=True)
+class Shot:
+    """One simulated shot. SI units unless a name says otherwise; boards in the bowler's count.
+
+    Quantities that did not occur (no roll before the pins, no breakpoint, not at the pins) are NaN.
+    The arrays are the path sampled every ``sample_dt`` seconds plus its final point, in the lane
+    frame: ``x`` across (0 at the centre board, + toward the right gutter), ``y`` down the lane.
+    """
+
+    outcome: str
+    """``"pins"``, ``"gutter"``, ``"stalled"`` or ``"error"`` (then see ``reason``)."""
+    reason: str
+    """Why the shot ended in ``"error"``; empty otherwise."""
+    entry_board: float
+    """Board at the pins (bowler's count; the pocket is 17.5)."""
+    entry_offset_m: float
+    """Offset from the head pin's centre at the pins, m, positive on the hook (pocket) side."""
+    entry_angle_deg: float
+    """Entry angle at the pins, degrees, positive moving back toward the centre (into the pocket)."""
+    entry_speed: float
+    """Speed at the pins, m/s."""
+    entry_rev_rate_rpm: float
+    """Rev rate at the pins, rpm."""
+    t_roll: float
+    """Time the ball first rolls without slipping, s."""
+    roll_distance_m: float
+    """Distance from the foul line where it first rolls, m."""
+    roll_board: float
+    """Board where it first rolls."""
+    breakpoint_board: float
+    """Breakpoint board: furthest toward the hand-side gutter (v_x changes sign)."""
+    breakpoint_distance_m: float
+    """Breakpoint distance from the foul line, m."""
+    arrows_board: float
+    """Board at the arrows (15 ft)."""
+    t_end: float
+    """Time at the end of the shot, s."""
+    end_position_m: tuple[float, float]
+    """Final (x, y), m."""
+    n_steps: int
+    """Accepted integrator steps."""
+    n_rejected: int
+    """Rejected integrator steps."""
+    n_eval: int
+    """Right-hand-side evaluations."""
+    n_events: int
+    """Events handled (friction-zone crossings, phase switches, the end)."""
+    hand: str
+    """Bowling hand of the release."""
+    lane: Lane = field(repr=False)
+    """The lane it was bowled on."""
+    t: NDArray[np.float64] = field(repr=False)
+    """Sample times, s."""
+    x: NDArray[np.float64] = field(repr=False)
+    """Centre x, m (lane frame)."""
+    y: NDArray[np.float64] = field(repr=False)
+    """Centre y, m from the foul line."""
+    vx: NDArray[np.float64] = field(repr=False)
+    """Velocity across the lane, m/s."""
+    vy: NDArray[np.float64] = field(repr=False)
+    """Velocity down the lane, m/s."""
+    omega: NDArray[np.float64] = field(repr=False)
+    """Angular velocity, rad/s, shape (n, 3), lane frame."""
+    slip_speed: NDArray[np.float64] = field(repr=False)
+    """Contact-point slip speed |u|, m/s."""
+    slip: NDArray[np.float64] = field(repr=False)
+    """Contact-point slip velocity u = v + ω × c, m/s, shape (n, 2)."""
+    energy: NDArray[np.float64] = field(repr=False)
+    """Kinetic energy, J (never increases)."""
+    contact_momentum: NDArray[np.float64] = field(repr=False)
+    """Angular momentum about the contact point, kg·m²/s, shape (n, 3) (conserved on a flat lane)."""
+    mu: NDArray[np.float64] = field(repr=False)
+    """Friction coefficient under the ball."""
+    phase: NDArray[np.uint8] = field(repr=False)
+    """Phase code per sample: 0 sliding, 1 rolling (see :data:`PHASES`)."""
+
+    @property
+    def entry_speed_mph(self) -> float:
+        """Speed at the pins, mph."""
+        return self.entry_speed / _MPH
+
+    @property
+    def entry_offset_cm(self) -> float:
+        """Entry offset, cm (positive on the hook side)."""
+        return self.entry_offset_m * 100.0
+
+    @property
+    def roll_distance_ft(self) -> float:
+        """Distance where the ball first rolls, ft."""
+        return self.roll_distance_m / _FT
+
+    @property
+    def breakpoint_distance_ft(self) -> float:
+        """Breakpoint distance, ft."""
+        return self.breakpoint_distance_m / _FT
+
+    @property
+    def boards(self) -> NDArray[np.float64]:
+        """Board (bowler's count) along the sampled path."""
+        sign = 1.0 if self.hand == "right" else -1.0
+        half = 0.5 * self.lane.width
+        return np.asarray((half - sign * self.x) / self.lane.board_width + 0.5, dtype=np.float64)
+
+    @property
+    def feet(self) -> NDArray[np.float64]:
+        """Distance down the lane along the sampled path, ft."""
+        return np.asarray(self.y / _FT, dtype=np.float64)
+
+    def metrics(self) -> dict[str, Any]:
+        """The shot's metrics in bowler units, as a flat dict (for printing or JSON)."""
+        return {
+            "outcome": self.outcome,
+            "reason": self.reason,
+            "entry_board": self.entry_board,
+            "entry_offset_cm": self.entry_offset_cm,
+            "entry_angle_deg": self.entry_angle_deg,
+            "entry_speed_mph": self.entry_speed_mph,
+            "entry_rev_rate_rpm": self.entry_rev_rate_rpm,
+            "arrows_board": self.arrows_board,
+            "breakpoint_board": self.breakpoint_board,
+            "breakpoint_distance_ft": self.breakpoint_distance_ft,
+            "roll_board": self.roll_board,
+            "roll_distance_ft": self.roll_distance_ft,
+            "t_roll_s": self.t_roll,
+            "t_end_s": self.t_end,
+            "n_steps": self.n_steps,
+            "n_eval": self.n_eval,
+        }
+
+
+def _require(name: str, value: object, kind: type) -> None:
+    if not isinstance(value, kind):
+        raise TypeError(f"{name} must be a bowlcore.{kind.__name__}, got {type(value).__name__}")
+
+
+def simulate(
+    ball: Ball,
+    pattern: OilPattern,
+    release: Release,
+    *,
+    model: str = "rigid",
+    lane: Optional[Lane] = None,
+    rtol: float = 1e-8,
+    sample_dt: Optional[float] = 0.01,
+    max_steps: int = 20000,
+) -> Shot:
+    """Simulate one shot of ``ball`` on ``pattern`` from ``release``.
+
+    Args:
+        ball: the ball.
+        pattern: the oil pattern (friction zones or grid).
+        release: board, launch angle, speed and spin (hand frame).
+        model: ``"rigid"`` (default: rigid body, inertia turning with the ball, Chaplygin rolling)
+            or ``"paper"`` (the seed paper's fixed-core-angle equations, corrected).
+        lane: lane geometry; USBC (60 ft, 39 boards, 41.5 in) by default.
+        rtol: relative tolerance of the adaptive integrator.
+        sample_dt: time between path samples, s; ``None`` records no path (empty arrays).
+        max_steps: integrator step budget; past it the shot ends with outcome ``"error"``.
+
+    Raises:
+        BowlcoreError: (a ``ValueError``) for invalid values, naming the parameter.
+        TypeError: for arguments of the wrong type.
+    """
+    _require("ball", ball, Ball)
+    _require("pattern", pattern, OilPattern)
+    _require("release", release, Release)
+    if lane is not None:
+        _require("lane", lane, Lane)
+    used_lane = lane if lane is not None else Lane()
+    d = _core.simulate(
+        ball, pattern, release, model=model, lane=used_lane, rtol=rtol, sample_dt=sample_dt, max_steps=max_steps
+    )
+    empty = np.zeros(0)
+    if sample_dt is None:
+        # No path asked for: empty arrays of the documented shapes.
+        d.update(t=empty, x=empty, y=empty, vx=empty, vy=empty, omega=np.zeros((0, 3)), slip_speed=empty,
+                 slip=np.zeros((0, 2)), energy=empty, contact_momentum=np.zeros((0, 3)), mu=empty,
+                 phase=np.zeros(0, dtype=np.uint8))
+    return Shot(hand=release.hand, lane=used_lane, **d)
