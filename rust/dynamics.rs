@@ -21,6 +21,18 @@ pub enum Phase {
     Rolling = 1,
 }
 
+/// What the sliding friction law needs besides the state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// Friction coefficient under the ball.
+    pub mu: f64,
+    /// Slip direction to use while |u| ≈ 0 (a slide starting from rest of the contact point).
+    pub hint: [f64; 2],
+    /// Regularisation band (m/s): for |u| < band the friction is `−μ m g u/band` (linear), else
+    /// Coulomb's `−μ m g û`. 0 = pure Coulomb. Used only for stick–slip (see [`crate::shot`]).
+    pub band: f64,
+}
+
 /// Below this slip speed (m/s) the slip direction is taken from the hint instead of `u/|u|`.
 pub const SLIP_DIRECTION_FLOOR: f64 = 1e-13;
 
@@ -28,8 +40,8 @@ pub const SLIP_DIRECTION_FLOOR: f64 = 1e-13;
 pub trait BallModel<const N: usize>: Sync {
     /// The sliding-phase state at release.
     fn initial_state(&self, rel: &LaneRelease) -> [f64; N];
-    /// Sliding right-hand side at friction `mu`; `hint` is the slip direction to use while |u| ≈ 0.
-    fn sliding_rhs(&self, mu: f64, hint: [f64; 2], y: &[f64; N], dy: &mut [f64; N]);
+    /// Sliding right-hand side under the friction law `contact`.
+    fn sliding_rhs(&self, contact: &Contact, y: &[f64; N], dy: &mut [f64; N]);
     /// Rolling right-hand side.
     fn rolling_rhs(&self, y: &[f64; N], dy: &mut [f64; N]);
     /// Centre velocity (m/s) in either phase.
@@ -64,13 +76,16 @@ pub fn norm2(v: [f64; 2]) -> f64 {
     (v[0] * v[0] + v[1] * v[1]).sqrt()
 }
 
+/// The friction direction (times its fraction of μ m g) for slip `u`.
 #[inline]
-fn unit_or(u: [f64; 2], hint: [f64; 2]) -> [f64; 2] {
+fn friction_dir(u: [f64; 2], c: &Contact) -> [f64; 2] {
     let n = norm2(u);
-    if n > SLIP_DIRECTION_FLOOR {
+    if n < c.band {
+        [u[0] / c.band, u[1] / c.band]
+    } else if n > SLIP_DIRECTION_FLOOR {
         [u[0] / n, u[1] / n]
     } else {
-        hint
+        c.hint
     }
 }
 
@@ -152,11 +167,12 @@ impl BallModel<11> for Rigid {
     }
 
     #[inline]
-    fn sliding_rhs(&self, mu: f64, hint: [f64; 2], y: &[f64; 11], dy: &mut [f64; 11]) {
+    fn sliding_rhs(&self, contact: &Contact, y: &[f64; 11], dy: &mut [f64; 11]) {
+        let mu = contact.mu;
         let rot = Self::rotation(y);
         let w = self.sliding_omega(y, &rot);
         let u = [y[2] - self.r * w.y, y[3] + self.r * w.x];
-        let uh = unit_or(u, hint);
+        let uh = friction_dir(u, contact);
         let a = [-mu * G * uh[0], -mu * G * uh[1]];
         dy[0] = y[2];
         dy[1] = y[3];
@@ -306,10 +322,11 @@ impl BallModel<7> for Paper {
     }
 
     #[inline]
-    fn sliding_rhs(&self, mu: f64, hint: [f64; 2], y: &[f64; 7], dy: &mut [f64; 7]) {
+    fn sliding_rhs(&self, contact: &Contact, y: &[f64; 7], dy: &mut [f64; 7]) {
+        let mu = contact.mu;
         let (c, s) = (self.cos_phi, self.sin_phi);
         let (wx, wy, wz) = (y[4], y[5], y[6]);
-        let uh = unit_or([y[2] - self.r * wy, y[3] + self.r * wx], hint);
+        let uh = friction_dir([y[2] - self.r * wy, y[3] + self.r * wx], contact);
         let a = [-mu * G * uh[0], -mu * G * uh[1]];
         // τ = c × F = m r (a_y, −a_x, 0), into the body frame.
         let (tx, ty) = (self.m * self.r * a[1], -self.m * self.r * a[0]);

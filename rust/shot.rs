@@ -2,7 +2,7 @@
 //! stopping exactly on every event (DESIGN §7), and report what a bowler and a coach look at.
 
 use crate::ball::Ball;
-use crate::dynamics::{norm2, BallModel, Paper, Phase, Rigid};
+use crate::dynamics::{norm2, BallModel, Contact, Paper, Phase, Rigid};
 use crate::error::{BowlError, Result};
 use crate::integrate::{locate_root, Control, Dopri, System};
 use crate::lane::{Hand, Lane};
@@ -43,11 +43,22 @@ pub struct ShotOptions {
     pub max_steps: u64,
     /// Sample the path every `sample_dt` seconds (plus the final point); `None` records no path.
     pub sample_dt: Option<f64>,
+    /// Stick–slip regularisation band, m/s (see [`STICK_SLIP_BAND`]).
+    pub stick_slip_band: f64,
 }
+
+/// Default stick–slip band (m/s). An asymmetric core that rolls needs a wobbling friction force
+/// (DESIGN §5); where that exceeds μ·m·g the ball slides again with a tiny, fast-turning slip, and a
+/// pure Coulomb switch chatters there. In that slide (only there: ordinary slides use pure
+/// Coulomb friction and end exactly) the friction is regularised to `−μ m g u/ε` for |u| < ε, and
+/// the ball returns to exact rolling once |u| < ε and rolling holds again. The error is O(ε) in
+/// slip and converges as ε shrinks (tested); 1 cm/s keeps the stiffness of the band
+/// (rate μ g (1 + m r²/I)/ε) within a few-millisecond step.
+pub const STICK_SLIP_BAND: f64 = 0.01;
 
 impl Default for ShotOptions {
     fn default() -> Self {
-        ShotOptions { model: ModelKind::Rigid, rtol: 1e-8, h_max: 0.25, max_steps: 20_000, sample_dt: None }
+        ShotOptions { model: ModelKind::Rigid, rtol: 1e-8, h_max: 0.25, max_steps: 20_000, sample_dt: None, stick_slip_band: STICK_SLIP_BAND }
     }
 }
 
@@ -62,6 +73,9 @@ impl ShotOptions {
         }
         if self.max_steps == 0 {
             return Err(BowlError::invalid("max_steps", self.max_steps, "must be >= 1"));
+        }
+        if !(self.stick_slip_band.is_finite() && self.stick_slip_band > 0.0 && self.stick_slip_band <= 1.0) {
+            return Err(BowlError::invalid("stick_slip_band", self.stick_slip_band, "must be finite and in (0, 1] m/s"));
         }
         if let Some(dt) = self.sample_dt {
             if !(dt.is_finite() && dt >= 1e-5) {
@@ -192,16 +206,17 @@ pub fn simulate_lane(ball: &Ball, map: &FrictionMap, lane: &Lane, rel: &LaneRele
 
 struct Segment<'a, M> {
     model: &'a M,
-    mu: f64,
+    contact: Contact,
     phase: Phase,
-    hint: [f64; 2],
 }
 
 impl<const N: usize, M: BallModel<N>> System<N> for Segment<'_, M> {
     #[inline]
     fn rhs(&self, _t: f64, y: &[f64; N], dy: &mut [f64; N]) {
         match self.phase {
-            Phase::Sliding => self.model.sliding_rhs(self.mu, self.hint, y, dy),
+            Phase::Sliding => {
+                self.model.sliding_rhs(&self.contact, y, dy);
+            }
             Phase::Rolling => self.model.rolling_rhs(y, dy),
         }
     }
@@ -273,6 +288,10 @@ struct Driver<'a, const N: usize, M: BallModel<N>> {
     snap_pending: Option<(f64, [f64; N])>,
     /// Slip (m/s) a step aimed at the predicted zero of the slip leaves (see [`landing_slip`]).
     landing: f64,
+    /// Current regularisation band (0 outside a stick–slip slide).
+    band: f64,
+    /// The band used in stick–slip slides.
+    stick_slip_band: f64,
     /// Friction margin at the start of this step, when the last step's end computed it.
     margin_start: Option<f64>,
     /// Friction margin at the end of this step.
@@ -281,7 +300,7 @@ struct Driver<'a, const N: usize, M: BallModel<N>> {
 
 impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
     fn segment(&self) -> Segment<'a, M> {
-        Segment { model: self.model, mu: self.cell.mu, phase: self.phase, hint: self.hint }
+        Segment { model: self.model, contact: Contact { mu: self.cell.mu, hint: self.hint, band: self.band }, phase: self.phase }
     }
 
     fn slip(&self, y: &[f64; N]) -> [f64; 2] {
@@ -347,6 +366,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
             self.shot.roll_board = self.lane.x_to_board(y[0], self.hand);
         }
         self.phase = Phase::Rolling;
+        self.band = 0.0;
         self.check_roll(&z)
     }
 
@@ -356,13 +376,46 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
         if self.phase == Phase::Rolling && self.friction_margin(y) <= 0.0 {
             if let Some(a) = self.model.rolling_accel(y) {
                 let n = norm2(a);
-                self.hint = [-a[0] / n, -a[1] / n];
+                let z = self.model.to_sliding(y);
+                self.hint = self.slide_direction(&z, [-a[0] / n, -a[1] / n]);
                 self.phase = Phase::Sliding;
                 self.armed = false;
-                return self.model.to_sliding(y);
+                self.band = self.stick_slip_band;
+                return z;
             }
         }
         *y
+    }
+
+    /// The direction a slip starting from zero grows in: the fixed point of
+    /// `û = normalise(u̇(û))`, where `u̇(û)` is the slip acceleration with kinetic friction along −û.
+    /// Friction opposite to it keeps the slide self-consistent from its first instant (a slide
+    /// started along any other direction turns at once, and the integrator cannot step across that).
+    fn slide_direction(&self, y: &[f64; N], start: [f64; 2]) -> [f64; 2] {
+        let mut dir = start;
+        let u0 = self.model.slip(y);
+        let eps = 1e-7;
+        for _ in 0..8 {
+            let mut dy = [0.0; N];
+            self.model.sliding_rhs(&Contact { mu: self.cell.mu, hint: dir, band: 0.0 }, y, &mut dy);
+            let mut z = *y;
+            for i in 0..N {
+                z[i] += eps * dy[i];
+            }
+            let u1 = self.model.slip(&z);
+            let rate = [(u1[0] - u0[0]) / eps, (u1[1] - u0[1]) / eps];
+            let n = norm2(rate);
+            if !(n > 0.0) {
+                break;
+            }
+            let next = [rate[0] / n, rate[1] / n];
+            let change = norm2([next[0] - dir[0], next[1] - dir[1]]);
+            dir = next;
+            if change < 1e-12 {
+                break;
+            }
+        }
+        dir
     }
 
     /// Time until the slip would vanish at its present rate of decrease (∞ if it is not decreasing).
@@ -489,6 +542,8 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
         landing: landing_slip(opts.rtol),
         margin_start: None,
         margin_end: None,
+        band: 0.0,
+        stick_slip_band: opts.stick_slip_band,
     };
     let mut y = y0;
     if un <= 1e-12 {
@@ -525,7 +580,7 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
         // straddle the kink of u/|u| (an isotropic ball's slip falls linearly: the prediction is exact).
         let mut ctl = d.ctl;
         let mut capped_at_zero = false;
-        if d.phase == Phase::Sliding {
+        if d.phase == Phase::Sliding && d.band == 0.0 && slip_start > 2.0 * d.landing {
             let tz = d.time_to_zero_slip_from(u_start, &ystart, stepper.derivative()) * (1.0 - d.landing / slip_start.max(f64::MIN_POSITIVE));
             if tz < stepper.h.min(ctl.h_max) {
                 ctl.h_max = tz;
@@ -594,7 +649,7 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
         let theta_max = best.map_or(1.0, |(r, _)| r);
         let mut kin: [Option<Stop>; 3] = [Some(Stop::Stall), None, None];
         match d.phase {
-            Phase::Sliding => {
+            Phase::Sliding if d.band == 0.0 => {
                 kin[1] = Some(Stop::SlipZero);
                 if d.armed {
                     kin[2] = Some(Stop::SlipSmall);
@@ -674,7 +729,25 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
         }
         let Some((theta, e)) = best else {
             d.record_until(&stepper, stepper.t, dt);
-            if d.phase == Phase::Sliding {
+            if d.phase == Phase::Sliding && d.band > 0.0 {
+                // Stick–slip slide: back to exact rolling once the slip is inside the band and
+                // rolling holds; back to plain Coulomb sliding if the slip grows well past it.
+                let un = norm2(model.slip(&stepper.y));
+                if un < d.band && d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0 {
+                    let (te, ye) = (stepper.t, stepper.y);
+                    d.shot.n_events += 1;
+                    let yr = d.try_roll(te, &ye);
+                    d.margin_end = None;
+                    stepper.restart(&d.segment(), te, yr);
+                } else if un > 4.0 * d.band {
+                    d.band = 0.0;
+                    d.armed = true;
+                    d.shot.n_events += 1;
+                    let (te, ye) = (stepper.t, stepper.y);
+                    d.margin_end = None;
+                    stepper.restart(&d.segment(), te, ye);
+                }
+            } else if d.phase == Phase::Sliding {
                 let u = model.slip(&stepper.y);
                 let un = norm2(u);
                 let landed = capped_at_zero && un <= 2.0 * d.landing;

@@ -1,0 +1,221 @@
+"""Type stubs for the compiled core ``bowlcore._core`` (rust/python/mod.rs).
+
+SI units unless a name says otherwise (``_lb``, ``_in``, ``_ft``, ``_mph``, ``_rpm``, ``_deg``).
+"""
+
+from collections.abc import Sequence
+from typing import Any, Literal, final
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = ["simulate", "BowlcoreError", "Ball", "Lane", "OilPattern", "Release"]
+
+class BowlcoreError(ValueError):
+    """Invalid input to bowlcore: the message names the parameter, its value and what is allowed."""
+
+@final
+class Ball:
+    """A bowling ball (SI units). ``rg`` is the low RG, ``diff = RG_high - RG_low``,
+    ``int_diff = RG_high - RG_intermediate``."""
+
+    def __new__(cls, mass: float, radius: float, rg: float, diff: float, int_diff: float = 0.0) -> Ball:
+        """Mass (kg), radius, rg, diff, int_diff (m). Raises BowlcoreError naming the bad parameter."""
+    @staticmethod
+    def from_bowler(
+        weight_lb: float, rg_in: float, diff_in: float, int_diff_in: float = 0.0, diameter_in: float = 8.55
+    ) -> Ball:
+        """A ball from bowler units: weight (lb), RG and differentials (in), diameter (in)."""
+    @staticmethod
+    def paper() -> Ball:
+        """The seed paper's ball: 6.8 kg, r 10.85 cm, RG 6.35 cm, diff 0.1 cm, int_diff 0."""
+    @property
+    def mass(self) -> float:
+        """Mass, kg."""
+    @property
+    def radius(self) -> float:
+        """Radius, m."""
+    @property
+    def rg(self) -> float:
+        """Low radius of gyration, m."""
+    @property
+    def diff(self) -> float:
+        """Differential RG_high - RG_low, m."""
+    @property
+    def int_diff(self) -> float:
+        """Intermediate differential RG_high - RG_intermediate, m."""
+    @property
+    def weight_lb(self) -> float:
+        """Weight, lb."""
+    @property
+    def rg_in(self) -> float:
+        """RG, in."""
+    @property
+    def diff_in(self) -> float:
+        """Differential, in."""
+    @property
+    def int_diff_in(self) -> float:
+        """Intermediate differential, in."""
+    @property
+    def diameter_in(self) -> float:
+        """Diameter, in."""
+    @property
+    def principal_inertia(self) -> tuple[float, float, float]:
+        """USBC principal moments, kg·m², on body axes (x: high, y: low, z: intermediate)."""
+    @property
+    def paper_inertia(self) -> tuple[float, float, float]:
+        """The paper's principal moments, kg·m²: m(RG+Diff)², m·RG², m(RG+Diff+IntDiff)²."""
+    def __repr__(self) -> str: ...
+
+@final
+class Release:
+    """A release in the bowler's hand frame: board (bowler's count), launch angle (deg, + toward the
+    hand-side gutter), speed (m/s), angular velocity (rad/s)."""
+
+    def __new__(
+        cls,
+        board: float,
+        angle_deg: float,
+        speed: float,
+        omega: Sequence[float] | NDArray[np.float64],
+        hand: str = "right",
+        core_angle_deg: float = 0.0,
+    ) -> Release:
+        """Board, angle (deg), speed (m/s), omega (3 numbers, rad/s), hand ("right"/"left"), φ (deg)."""
+    @staticmethod
+    def from_bowler(
+        board: float,
+        angle_deg: float,
+        speed_mph: float,
+        rev_rate_rpm: float,
+        axis_rotation_deg: float,
+        axis_tilt_deg: float,
+        hand: str = "right",
+        core_angle_deg: float = 0.0,
+    ) -> Release:
+        """A release in bowler units: speed (mph), rev rate (rpm), axis rotation and tilt (deg)
+        relative to the launch direction."""
+    @staticmethod
+    def paper(board: float = 11.5, angle_deg: float = 1.8) -> Release:
+        """The seed paper's release (8 m/s, ω = (-30, -30, 10) rad/s, right hand) on `board` at
+        `angle_deg` (deg)."""
+    def with_line(self, board: float | None = None, angle_deg: float | None = None) -> Release:
+        """A copy with another board and/or launch angle (deg)."""
+    @property
+    def board(self) -> float:
+        """Starting board (bowler's count)."""
+    @property
+    def angle_deg(self) -> float:
+        """Launch angle, deg (+ toward the hand-side gutter)."""
+    @property
+    def speed(self) -> float:
+        """Speed, m/s."""
+    @property
+    def omega(self) -> tuple[float, float, float]:
+        """Angular velocity in the hand frame, rad/s."""
+    @property
+    def hand(self) -> Literal["right", "left"]:
+        """Bowling hand."""
+    @property
+    def core_angle_deg(self) -> float:
+        """The paper's φ, deg: low-RG axis angle from the lane's y axis at release."""
+    @property
+    def speed_mph(self) -> float:
+        """Speed, mph."""
+    @property
+    def rev_rate_rpm(self) -> float:
+        """Rev rate, rpm."""
+    @property
+    def axis_rotation_deg(self) -> float:
+        """Axis rotation, deg, relative to the launch direction (0 forward roll, 90 side roll)."""
+    @property
+    def axis_tilt_deg(self) -> float:
+        """Axis tilt, deg above horizontal."""
+    def __repr__(self) -> str: ...
+
+@final
+class Lane:
+    """Lane geometry (USBC default: 60 ft to the head pin, 39 boards, 41.5 in wide)."""
+
+    def __new__(cls, length_ft: float = 60.0, boards: int = 39, width_in: float = 41.5) -> Lane:
+        """Length (ft), number of boards, width (in)."""
+    @staticmethod
+    def paper() -> Lane:
+        """The seed paper's lane: 39 boards of 2.74 cm."""
+    @property
+    def length(self) -> float:
+        """Foul line to head pin, m."""
+    @property
+    def length_ft(self) -> float:
+        """Foul line to head pin, ft."""
+    @property
+    def boards(self) -> int:
+        """Number of boards."""
+    @property
+    def board_width(self) -> float:
+        """Board width, m."""
+    @property
+    def width(self) -> float:
+        """Width, m."""
+    def board_to_x(self, board: float, hand: str = "right") -> float:
+        """Lane-frame x (m; 0 at the centre board, + toward the right gutter) of a ball on `board`."""
+    def x_to_board(self, x: float, hand: str = "right") -> float:
+        """Board (bowler's count) of a ball centred at lane-frame `x` (m)."""
+    def __repr__(self) -> str: ...
+
+@final
+class OilPattern:
+    """An oil pattern as friction zones or a friction grid; boards count from the right gutter."""
+
+    @staticmethod
+    def from_zones(
+        zones: Sequence[Sequence[float]],
+        dry_mu: float = 0.2,
+        name: str = "custom",
+        lane: Lane | None = None,
+    ) -> OilPattern:
+        """Zones `(first_board, last_board, start_ft, end_ft, mu)`: boards inclusive from the right
+        gutter, distances in ft from the foul line; `dry_mu` elsewhere."""
+    @staticmethod
+    def from_grid(
+        mu: ArrayLike,
+        dry_mu: float = 0.2,
+        foot_step: float = 1.0,
+        name: str = "grid",
+        lane: Lane | None = None,
+    ) -> OilPattern:
+        """A grid `mu[row, board]`: rows of `foot_step` ft from the foul line, one column per board
+        (board 1, the right gutter, first); dry beyond the last row."""
+    @property
+    def name(self) -> str:
+        """Name."""
+    @property
+    def dry_mu(self) -> float:
+        """Friction outside the zones."""
+    @property
+    def boards(self) -> int:
+        """Boards of the lane the pattern was written for."""
+    @property
+    def length_ft(self) -> float:
+        """Where the last friction change down the lane is, ft."""
+    @property
+    def zones(self) -> list[tuple[int, int, float, float, float]]:
+        """The zones `(first_board, last_board, start_ft, end_ft, mu)` (empty for a grid pattern)."""
+    def mu_at(self, board: NDArray[np.float64], feet: NDArray[np.float64]) -> NDArray[np.float64]:
+        """μ at boards (continuous, from the right gutter) and distances (ft); float64 1-D arrays."""
+    def __repr__(self) -> str: ...
+
+def simulate(
+    ball: Ball,
+    pattern: OilPattern,
+    release: Release,
+    *,
+    model: str = "rigid",
+    lane: Lane | None = None,
+    rtol: float = 1e-8,
+    sample_dt: float | None = 0.01,
+    max_steps: int = 20000,
+    h_max: float = 0.25,
+) -> dict[str, Any]:
+    """Simulate one shot; a dict of metrics (SI units, boards, deg, rpm) and, unless `sample_dt`
+    (s) is None, sampled arrays. See `bowlcore.Shot`."""
