@@ -107,12 +107,20 @@ impl Rigid {
     pub fn new(ball: &Ball) -> Self {
         let ib = ball.principal_inertia();
         let (lo, hi) = (ib.min(), ib.max());
-        Rigid { m: ball.mass, r: ball.radius, ib, ib_inv: ib.map(|v| 1.0 / v), anisotropy: (hi - lo) / lo }
+        Rigid {
+            m: ball.mass,
+            r: ball.radius,
+            ib,
+            ib_inv: ib.map(|v| 1.0 / v),
+            anisotropy: (hi - lo) / lo,
+        }
     }
 
     #[inline]
     fn rotation(y: &[f64; 11]) -> Matrix3<f64> {
-        UnitQuaternion::from_quaternion(Quaternion::new(y[7], y[8], y[9], y[10])).to_rotation_matrix().into_inner()
+        UnitQuaternion::from_quaternion(Quaternion::new(y[7], y[8], y[9], y[10]))
+            .to_rotation_matrix()
+            .into_inner()
     }
 
     /// Lane-frame inertia tensor `R·I_b·Rᵀ`.
@@ -163,7 +171,9 @@ impl BallModel<11> for Rigid {
         let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), rel.phi);
         let rot = q.to_rotation_matrix().into_inner();
         let l = self.lane_inertia(&rot) * rel.omega;
-        [rel.x, 0.0, rel.vx, rel.vy, l.x, l.y, l.z, q.w, q.i, q.j, q.k]
+        [
+            rel.x, 0.0, rel.vx, rel.vy, l.x, l.y, l.z, q.w, q.i, q.j, q.k,
+        ]
     }
 
     #[inline]
@@ -278,7 +288,12 @@ impl BallModel<11> for Rigid {
         for w in weight.iter_mut().skip(7) {
             *w = wq;
         }
-        Control { rtol, atol, weight, h_max }
+        Control {
+            rtol,
+            atol,
+            weight,
+            h_max,
+        }
     }
 
     fn energy(&self, phase: Phase, y: &[f64; 11]) -> f64 {
@@ -290,7 +305,11 @@ impl BallModel<11> for Rigid {
 
     fn contact_momentum(&self, phase: Phase, y: &[f64; 11]) -> Vector3<f64> {
         match phase {
-            Phase::Sliding => Vector3::new(y[4] - self.m * self.r * y[3], y[5] + self.m * self.r * y[2], y[6]),
+            Phase::Sliding => Vector3::new(
+                y[4] - self.m * self.r * y[3],
+                y[5] + self.m * self.r * y[2],
+                y[6],
+            ),
             Phase::Rolling => Vector3::new(y[4], y[5], y[6]),
         }
     }
@@ -312,13 +331,27 @@ pub struct Paper {
 impl Paper {
     /// The paper model for `ball` at core angle `phi` (rad, lane frame).
     pub fn new(ball: &Ball, phi: f64) -> Self {
-        Paper { m: ball.mass, r: ball.radius, i: ball.paper_inertia(), cos_phi: phi.cos(), sin_phi: phi.sin() }
+        Paper {
+            m: ball.mass,
+            r: ball.radius,
+            i: ball.paper_inertia(),
+            cos_phi: phi.cos(),
+            sin_phi: phi.sin(),
+        }
     }
 }
 
 impl BallModel<7> for Paper {
     fn initial_state(&self, rel: &LaneRelease) -> [f64; 7] {
-        [rel.x, 0.0, rel.vx, rel.vy, rel.omega.x, rel.omega.y, rel.omega.z]
+        [
+            rel.x,
+            0.0,
+            rel.vx,
+            rel.vy,
+            rel.omega.x,
+            rel.omega.y,
+            rel.omega.z,
+        ]
     }
 
     #[inline]
@@ -371,7 +404,9 @@ impl BallModel<7> for Paper {
         let mr2 = self.m * self.r * self.r;
         j[(0, 0)] += mr2;
         j[(1, 1)] += mr2;
-        let w = j.cholesky().map_or(Vector3::repeat(f64::NAN), |ch| ch.solve(&self.contact_momentum(Phase::Sliding, y)));
+        let w = j.cholesky().map_or(Vector3::repeat(f64::NAN), |ch| {
+            ch.solve(&self.contact_momentum(Phase::Sliding, y))
+        });
         [y[0], y[1], self.r * w.y, -self.r * w.x, w.x, w.y, w.z]
     }
 
@@ -392,13 +427,19 @@ impl BallModel<7> for Paper {
         for a in atol.iter_mut().skip(4) {
             *a = rtol * 10.0;
         }
-        Control { rtol, atol, weight: [1.0; 7], h_max }
+        Control {
+            rtol,
+            atol,
+            weight: [1.0; 7],
+            h_max,
+        }
     }
 
     fn energy(&self, _phase: Phase, y: &[f64; 7]) -> f64 {
         let (c, s) = (self.cos_phi, self.sin_phi);
         let (w1, w2) = (c * y[4] + s * y[5], -s * y[4] + c * y[5]);
-        0.5 * self.m * (y[2] * y[2] + y[3] * y[3]) + 0.5 * (self.i.x * w1 * w1 + self.i.y * w2 * w2 + self.i.z * y[6] * y[6])
+        0.5 * self.m * (y[2] * y[2] + y[3] * y[3])
+            + 0.5 * (self.i.x * w1 * w1 + self.i.y * w2 * w2 + self.i.z * y[6] * y[6])
     }
 
     fn contact_momentum(&self, _phase: Phase, y: &[f64; 7]) -> Vector3<f64> {

@@ -163,12 +163,16 @@ impl<const N: usize> Dopri<N> {
             h,
             facold: 1e-4,
             last_rejected: false,
-            dense: Dense { t0: t, h: 0.0, r: [y, [0.0; N], [0.0; N], [0.0; N], [0.0; N]] },
+            dense: Dense {
+                t0: t,
+                h: 0.0,
+                r: [y, [0.0; N], [0.0; N], [0.0; N], [0.0; N]],
+            },
             n_accepted: 0,
             n_rejected: 0,
             n_eval: 1,
         };
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             s.h = s.initial_step(sys, ctl);
         }
         s.h = s.h.min(ctl.h_max);
@@ -211,7 +215,11 @@ impl<const N: usize> Dopri<N> {
     fn initial_step<S: System<N>>(&mut self, sys: &S, ctl: &Control<N>) -> f64 {
         let d0 = self.norm(&self.y, ctl);
         let d1 = self.norm(&self.k1, ctl);
-        let h0 = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 } else { 0.01 * d0 / d1 };
+        let h0 = if d0 < 1e-10 || d1 < 1e-10 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
         let h0 = h0.min(ctl.h_max);
         let y1 = comb(&self.y, h0, &[(1.0, &self.k1)]);
         let mut f1 = [0.0; N];
@@ -222,7 +230,11 @@ impl<const N: usize> Dopri<N> {
             diff[i] = f1[i] - self.k1[i];
         }
         let d2 = self.norm(&diff, ctl) / h0;
-        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
+        let h1 = if d1.max(d2) <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(0.2)
+        };
         (100.0 * h0).min(h1).min(ctl.h_max)
     }
 
@@ -243,18 +255,35 @@ impl<const N: usize> Dopri<N> {
             let mut k7 = [0.0; N];
             sys.rhs(t + C2 * h, &comb(&y, h, &[(A21, &k1)]), &mut k2);
             sys.rhs(t + C3 * h, &comb(&y, h, &[(A31, &k1), (A32, &k2)]), &mut k3);
-            sys.rhs(t + C4 * h, &comb(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]), &mut k4);
-            sys.rhs(t + C5 * h, &comb(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]), &mut k5);
-            let ys = comb(&y, h, &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]);
+            sys.rhs(
+                t + C4 * h,
+                &comb(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
+                &mut k4,
+            );
+            sys.rhs(
+                t + C5 * h,
+                &comb(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+                &mut k5,
+            );
+            let ys = comb(
+                &y,
+                h,
+                &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+            );
             sys.rhs(t + h, &ys, &mut k6);
-            let y1 = comb(&y, h, &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+            let y1 = comb(
+                &y,
+                h,
+                &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+            );
             sys.rhs(t + h, &y1, &mut k7);
             self.n_eval += 6;
             let mut errv = [0.0; N];
             let mut sq = 0.0;
             let mut n = 0.0;
             for i in 0..N {
-                errv[i] = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                errv[i] = h
+                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
                 if ctl.weight[i] > 0.0 {
                     let sc = ctl.atol[i] + ctl.rtol * y[i].abs().max(y1[i].abs());
                     let e = ctl.weight[i] * errv[i] / sc;
@@ -292,7 +321,13 @@ impl<const N: usize> Dopri<N> {
                     r[1][i] = ydiff;
                     r[2][i] = bspl;
                     r[3][i] = ydiff - h * k7[i] - bspl;
-                    r[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
+                    r[4][i] = h
+                        * (D1 * k1[i]
+                            + D3 * k3[i]
+                            + D4 * k4[i]
+                            + D5 * k5[i]
+                            + D6 * k6[i]
+                            + D7 * k7[i]);
                 }
                 self.dense = Dense { t0: t, h, r };
                 self.t = t + h;
@@ -311,7 +346,14 @@ impl<const N: usize> Dopri<N> {
 /// Find θ in `[a, b]` with `g(θ) = 0`, given `g(a) > 0 ≥ g(b)`, by the Illinois variant of regula
 /// falsi; stops when the bracket is below `tol` (in θ). Returns the right end of the final bracket,
 /// so the returned point is never before the event.
-pub fn locate_root(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, tol: f64, g: impl Fn(f64) -> f64) -> f64 {
+pub fn locate_root(
+    mut a: f64,
+    mut ga: f64,
+    mut b: f64,
+    mut gb: f64,
+    tol: f64,
+    g: impl Fn(f64) -> f64,
+) -> f64 {
     let mut side = 0i8;
     for _ in 0..100 {
         if b - a <= tol {

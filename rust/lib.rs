@@ -9,6 +9,8 @@
 //! equations of motion; [`integrate`] the integrator; [`shot`] drives one shot. The Python bindings
 //! (feature `python`) live in `python/` and are the only place pyo3 appears.
 #![warn(missing_docs)]
+// Numerical kernels index several fixed-size arrays in step; iterators would hide that.
+#![allow(clippy::needless_range_loop)]
 
 pub mod ball;
 pub mod dynamics;

@@ -64,7 +64,11 @@ impl OilPattern {
         for (i, z) in zones.iter().enumerate() {
             let n = lane.boards;
             if z.first_board < 1 || z.first_board > n {
-                return Err(BowlError::invalid(format!("zones[{i}].first_board"), z.first_board, format!("must be a board in [1, {n}]")));
+                return Err(BowlError::invalid(
+                    format!("zones[{i}].first_board"),
+                    z.first_board,
+                    format!("must be a board in [1, {n}]"),
+                ));
             }
             if z.last_board < z.first_board || z.last_board > n {
                 return Err(BowlError::invalid(
@@ -74,13 +78,20 @@ impl OilPattern {
                 ));
             }
             if !(z.start_ft.is_finite() && z.start_ft >= 0.0 && z.start_ft < length_ft) {
-                return Err(BowlError::invalid(format!("zones[{i}].start_ft"), z.start_ft, format!("must be finite and in [0, {length_ft})")));
+                return Err(BowlError::invalid(
+                    format!("zones[{i}].start_ft"),
+                    z.start_ft,
+                    format!("must be finite and in [0, {length_ft})"),
+                ));
             }
             if !(z.end_ft.is_finite() && z.end_ft > z.start_ft && z.end_ft <= length_ft) {
                 return Err(BowlError::invalid(
                     format!("zones[{i}].end_ft"),
                     z.end_ft,
-                    format!("must be finite and in (start_ft = {}, {length_ft}]", z.start_ft),
+                    format!(
+                        "must be finite and in (start_ft = {}, {length_ft}]",
+                        z.start_ft
+                    ),
                 ));
             }
             check_mu(&format!("zones[{i}].mu"), z.mu)?;
@@ -101,7 +112,10 @@ impl OilPattern {
                 }
             }
         }
-        let mut bx: Vec<f64> = zones.iter().flat_map(|z| [(z.first_board - 1) as f64, z.last_board as f64]).collect();
+        let mut bx: Vec<f64> = zones
+            .iter()
+            .flat_map(|z| [(z.first_board - 1) as f64, z.last_board as f64])
+            .collect();
         let mut fy: Vec<f64> = zones.iter().flat_map(|z| [z.start_ft, z.end_ft]).collect();
         sort_dedup(&mut bx);
         sort_dedup(&mut fy);
@@ -110,21 +124,43 @@ impl OilPattern {
         let nfy = fy.len() + 1;
         let mut cells = vec![dry_mu; nbx * nfy];
         for (iy, row) in cells.chunks_mut(nbx).enumerate() {
-            let f_lo = if iy == 0 { f64::NEG_INFINITY } else { fy[iy - 1] };
-            let f_hi = if iy == fy.len() { f64::INFINITY } else { fy[iy] };
+            let f_lo = if iy == 0 {
+                f64::NEG_INFINITY
+            } else {
+                fy[iy - 1]
+            };
+            let f_hi = if iy == fy.len() {
+                f64::INFINITY
+            } else {
+                fy[iy]
+            };
             for (ix, c) in row.iter_mut().enumerate() {
                 let b_lo = if ix == 0 { 0.0 } else { bx[ix - 1] };
-                let b_hi = if ix == bx.len() { lane.boards as f64 } else { bx[ix] };
+                let b_hi = if ix == bx.len() {
+                    lane.boards as f64
+                } else {
+                    bx[ix]
+                };
                 let (bm, fm) = (0.5 * (b_lo + b_hi), mid(f_lo, f_hi));
-                if let Some(z) = zones
-                    .iter()
-                    .find(|z| bm > (z.first_board - 1) as f64 && bm < z.last_board as f64 && fm > z.start_ft && fm < z.end_ft)
-                {
+                if let Some(z) = zones.iter().find(|z| {
+                    bm > (z.first_board - 1) as f64
+                        && bm < z.last_board as f64
+                        && fm > z.start_ft
+                        && fm < z.end_ft
+                }) {
                     *c = z.mu;
                 }
             }
         }
-        let mut p = OilPattern { name: name.to_string(), dry_mu, boards: lane.boards, board_edges: bx, foot_edges: fy, cells, zones: zones.to_vec() };
+        let mut p = OilPattern {
+            name: name.to_string(),
+            dry_mu,
+            boards: lane.boards,
+            board_edges: bx,
+            foot_edges: fy,
+            cells,
+            zones: zones.to_vec(),
+        };
         p.drop_redundant_edges();
         Ok(p)
     }
@@ -132,21 +168,40 @@ impl OilPattern {
     /// A pattern from a grid of μ: `mu[row][board]` with `rows` rows of `foot_step` ft each from
     /// the foul line and `lane.boards` columns, board 1 (right gutter) first. Beyond the last row
     /// the lane is dry.
-    pub fn from_grid(name: &str, mu: &[f64], rows: usize, cols: usize, foot_step: f64, dry_mu: f64, lane: &Lane) -> Result<Self> {
+    pub fn from_grid(
+        name: &str,
+        mu: &[f64],
+        rows: usize,
+        cols: usize,
+        foot_step: f64,
+        dry_mu: f64,
+        lane: &Lane,
+    ) -> Result<Self> {
         check_mu("dry_mu", dry_mu)?;
         if !(foot_step.is_finite() && foot_step > 0.0) {
-            return Err(BowlError::invalid("foot_step", foot_step, "must be finite and > 0"));
+            return Err(BowlError::invalid(
+                "foot_step",
+                foot_step,
+                "must be finite and > 0",
+            ));
         }
         let length_ft = lane.length / M_PER_FT;
         if rows == 0 || cols != lane.boards as usize || mu.len() != rows * cols {
             return Err(BowlError::InvalidShape {
                 name: "mu".into(),
                 got: format!("({rows}, {cols})"),
-                expected: format!("(n_rows >= 1, {}) — one column per board, board 1 at the right gutter first", lane.boards),
+                expected: format!(
+                    "(n_rows >= 1, {}) — one column per board, board 1 at the right gutter first",
+                    lane.boards
+                ),
             });
         }
         if rows as f64 * foot_step > length_ft * (1.0 + 1e-12) {
-            return Err(BowlError::invalid("mu", format!("{rows} rows x {foot_step} ft"), format!("the grid must end by the head pin ({length_ft} ft)")));
+            return Err(BowlError::invalid(
+                "mu",
+                format!("{rows} rows x {foot_step} ft"),
+                format!("the grid must end by the head pin ({length_ft} ft)"),
+            ));
         }
         for (k, &m) in mu.iter().enumerate() {
             check_mu(&format!("mu[{}, {}]", k / cols, k % cols), m)?;
@@ -158,7 +213,15 @@ impl OilPattern {
         for r in 0..rows {
             cells[(r + 1) * cols..(r + 2) * cols].copy_from_slice(&mu[r * cols..(r + 1) * cols]);
         }
-        let mut p = OilPattern { name: name.to_string(), dry_mu, boards: lane.boards, board_edges: bx, foot_edges: fy, cells, zones: vec![] };
+        let mut p = OilPattern {
+            name: name.to_string(),
+            dry_mu,
+            boards: lane.boards,
+            board_edges: bx,
+            foot_edges: fy,
+            cells,
+            zones: vec![],
+        };
         p.drop_redundant_edges();
         Ok(p)
     }
@@ -172,12 +235,19 @@ impl OilPattern {
         loop {
             let nc = self.ncols();
             let nr = self.foot_edges.len() + 1;
-            if let Some(k) = (1..nc).find(|&k| (0..nr).all(|r| self.cells[r * nc + k - 1] == self.cells[r * nc + k])) {
-                self.cells = (0..nr).flat_map(|r| (0..nc).filter(move |&c| c != k).map(move |c| (r, c))).map(|(r, c)| self.cells[r * nc + c]).collect();
+            if let Some(k) = (1..nc)
+                .find(|&k| (0..nr).all(|r| self.cells[r * nc + k - 1] == self.cells[r * nc + k]))
+            {
+                self.cells = (0..nr)
+                    .flat_map(|r| (0..nc).filter(move |&c| c != k).map(move |c| (r, c)))
+                    .map(|(r, c)| self.cells[r * nc + c])
+                    .collect();
                 self.board_edges.remove(k - 1);
                 continue;
             }
-            if let Some(k) = (1..nr).find(|&k| (0..nc).all(|c| self.cells[(k - 1) * nc + c] == self.cells[k * nc + c])) {
+            if let Some(k) = (1..nr)
+                .find(|&k| (0..nc).all(|c| self.cells[(k - 1) * nc + c] == self.cells[k * nc + c]))
+            {
                 self.cells.drain(k * nc..(k + 1) * nc);
                 self.foot_edges.remove(k - 1);
                 continue;
@@ -204,12 +274,20 @@ impl OilPattern {
             return Err(BowlError::invalid(
                 "lane.boards",
                 lane.boards,
-                format!("pattern {:?} was written for {} boards", self.name, self.boards),
+                format!(
+                    "pattern {:?} was written for {} boards",
+                    self.name, self.boards
+                ),
             ));
         }
         let hw = lane.half_width();
         // Board b from the right spans x in [hw − b·bw, hw − (b−1)·bw]: ascending x = descending boards.
-        let x_edges: Vec<f64> = self.board_edges.iter().rev().map(|&b| hw - b * lane.board_width).collect();
+        let x_edges: Vec<f64> = self
+            .board_edges
+            .iter()
+            .rev()
+            .map(|&b| hw - b * lane.board_width)
+            .collect();
         let y_edges: Vec<f64> = self.foot_edges.iter().map(|&f| f * M_PER_FT).collect();
         let nc = self.ncols();
         let nr = self.foot_edges.len() + 1;
@@ -219,7 +297,11 @@ impl OilPattern {
                 cells.push(self.cells[r * nc + c]);
             }
         }
-        Ok(FrictionMap { x_edges, y_edges, cells })
+        Ok(FrictionMap {
+            x_edges,
+            y_edges,
+            cells,
+        })
     }
 }
 
@@ -268,7 +350,11 @@ pub struct Cell {
 impl FrictionMap {
     /// Uniform friction everywhere.
     pub fn uniform(mu: f64) -> Self {
-        FrictionMap { x_edges: vec![], y_edges: vec![], cells: vec![mu] }
+        FrictionMap {
+            x_edges: vec![],
+            y_edges: vec![],
+            cells: vec![mu],
+        }
     }
 
     /// The cell with indices `(ix, iy)`.
@@ -278,10 +364,26 @@ impl FrictionMap {
         Cell {
             ix,
             iy,
-            x_lo: if ix == 0 { f64::NEG_INFINITY } else { self.x_edges[ix - 1] },
-            x_hi: if ix == nx { f64::INFINITY } else { self.x_edges[ix] },
-            y_lo: if iy == 0 { f64::NEG_INFINITY } else { self.y_edges[iy - 1] },
-            y_hi: if iy == ny { f64::INFINITY } else { self.y_edges[iy] },
+            x_lo: if ix == 0 {
+                f64::NEG_INFINITY
+            } else {
+                self.x_edges[ix - 1]
+            },
+            x_hi: if ix == nx {
+                f64::INFINITY
+            } else {
+                self.x_edges[ix]
+            },
+            y_lo: if iy == 0 {
+                f64::NEG_INFINITY
+            } else {
+                self.y_edges[iy - 1]
+            },
+            y_hi: if iy == ny {
+                f64::INFINITY
+            } else {
+                self.y_edges[iy]
+            },
             mu: self.cells[iy * (nx + 1) + ix],
         }
     }
@@ -289,8 +391,16 @@ impl FrictionMap {
     /// The cell containing `(x, y)`; a point on an edge belongs to the cell above/right of it,
     /// unless `vx`/`vy` say the ball is moving the other way across that edge.
     pub fn locate(&self, x: f64, y: f64, vx: f64, vy: f64) -> Cell {
-        let ix = if vx < 0.0 { self.x_edges.partition_point(|&e| e < x) } else { self.x_edges.partition_point(|&e| e <= x) };
-        let iy = if vy < 0.0 { self.y_edges.partition_point(|&e| e < y) } else { self.y_edges.partition_point(|&e| e <= y) };
+        let ix = if vx < 0.0 {
+            self.x_edges.partition_point(|&e| e < x)
+        } else {
+            self.x_edges.partition_point(|&e| e <= x)
+        };
+        let iy = if vy < 0.0 {
+            self.y_edges.partition_point(|&e| e < y)
+        } else {
+            self.y_edges.partition_point(|&e| e <= y)
+        };
         self.cell(ix, iy)
     }
 

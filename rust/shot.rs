@@ -25,7 +25,11 @@ impl ModelKind {
         match s {
             "rigid" => Ok(ModelKind::Rigid),
             "paper" => Ok(ModelKind::Paper),
-            _ => Err(BowlError::invalid("model", format!("{s:?}"), "must be \"rigid\" or \"paper\"")),
+            _ => Err(BowlError::invalid(
+                "model",
+                format!("{s:?}"),
+                "must be \"rigid\" or \"paper\"",
+            )),
         }
     }
 }
@@ -58,7 +62,14 @@ pub const STICK_SLIP_BAND: f64 = 0.01;
 
 impl Default for ShotOptions {
     fn default() -> Self {
-        ShotOptions { model: ModelKind::Rigid, rtol: 1e-8, h_max: 0.25, max_steps: 20_000, sample_dt: None, stick_slip_band: STICK_SLIP_BAND }
+        ShotOptions {
+            model: ModelKind::Rigid,
+            rtol: 1e-8,
+            h_max: 0.25,
+            max_steps: 20_000,
+            sample_dt: None,
+            stick_slip_band: STICK_SLIP_BAND,
+        }
     }
 }
 
@@ -66,20 +77,43 @@ impl ShotOptions {
     /// Validate the settings.
     pub fn check(&self) -> Result<()> {
         if !(self.rtol.is_finite() && self.rtol >= 1e-14 && self.rtol <= 1e-2) {
-            return Err(BowlError::invalid("rtol", self.rtol, "must be finite and in [1e-14, 1e-2]"));
+            return Err(BowlError::invalid(
+                "rtol",
+                self.rtol,
+                "must be finite and in [1e-14, 1e-2]",
+            ));
         }
         if !(self.h_max.is_finite() && self.h_max > 0.0) {
-            return Err(BowlError::invalid("h_max", self.h_max, "must be finite and > 0"));
+            return Err(BowlError::invalid(
+                "h_max",
+                self.h_max,
+                "must be finite and > 0",
+            ));
         }
         if self.max_steps == 0 {
-            return Err(BowlError::invalid("max_steps", self.max_steps, "must be >= 1"));
+            return Err(BowlError::invalid(
+                "max_steps",
+                self.max_steps,
+                "must be >= 1",
+            ));
         }
-        if !(self.stick_slip_band.is_finite() && self.stick_slip_band > 0.0 && self.stick_slip_band <= 1.0) {
-            return Err(BowlError::invalid("stick_slip_band", self.stick_slip_band, "must be finite and in (0, 1] m/s"));
+        if !(self.stick_slip_band.is_finite()
+            && self.stick_slip_band > 0.0
+            && self.stick_slip_band <= 1.0)
+        {
+            return Err(BowlError::invalid(
+                "stick_slip_band",
+                self.stick_slip_band,
+                "must be finite and in (0, 1] m/s",
+            ));
         }
         if let Some(dt) = self.sample_dt {
             if !(dt.is_finite() && dt >= 1e-5) {
-                return Err(BowlError::invalid("sample_dt", dt, "must be finite and >= 1e-5 s"));
+                return Err(BowlError::invalid(
+                    "sample_dt",
+                    dt,
+                    "must be finite and >= 1e-5 s",
+                ));
             }
         }
         Ok(())
@@ -188,7 +222,13 @@ pub struct Shot {
 ///
 /// Returns `Err` only for invalid input (a board off the lane, a pattern written for another lane,
 /// bad options); a shot that cannot be integrated comes back with outcome `Error` and its reason.
-pub fn simulate(ball: &Ball, pattern: &OilPattern, release: &Release, lane: &Lane, opts: &ShotOptions) -> Result<Shot> {
+pub fn simulate(
+    ball: &Ball,
+    pattern: &OilPattern,
+    release: &Release,
+    lane: &Lane,
+    opts: &ShotOptions,
+) -> Result<Shot> {
     opts.check()?;
     let map = pattern.friction_map(lane)?;
     let rel = release.lane_initial(lane)?;
@@ -197,7 +237,14 @@ pub fn simulate(ball: &Ball, pattern: &OilPattern, release: &Release, lane: &Lan
 
 /// Simulate from lane-frame numbers on a prepared friction map (the sweep's entry point: no
 /// validation and no allocation unless samples are asked for).
-pub fn simulate_lane(ball: &Ball, map: &FrictionMap, lane: &Lane, rel: &LaneRelease, hand: Hand, opts: &ShotOptions) -> Shot {
+pub fn simulate_lane(
+    ball: &Ball,
+    map: &FrictionMap,
+    lane: &Lane,
+    rel: &LaneRelease,
+    hand: Hand,
+    opts: &ShotOptions,
+) -> Shot {
     match opts.model {
         ModelKind::Rigid => run(&Rigid::new(ball), map, lane, rel, hand, opts),
         ModelKind::Paper => run(&Paper::new(ball, rel.phi), map, lane, rel, hand, opts),
@@ -300,7 +347,15 @@ struct Driver<'a, const N: usize, M: BallModel<N>> {
 
 impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
     fn segment(&self) -> Segment<'a, M> {
-        Segment { model: self.model, contact: Contact { mu: self.cell.mu, hint: self.hint, band: self.band }, phase: self.phase }
+        Segment {
+            model: self.model,
+            contact: Contact {
+                mu: self.cell.mu,
+                hint: self.hint,
+                band: self.band,
+            },
+            phase: self.phase,
+        }
     }
 
     fn slip(&self, y: &[f64; N]) -> [f64; 2] {
@@ -397,7 +452,15 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
         let eps = 1e-7;
         for _ in 0..8 {
             let mut dy = [0.0; N];
-            self.model.sliding_rhs(&Contact { mu: self.cell.mu, hint: dir, band: 0.0 }, y, &mut dy);
+            self.model.sliding_rhs(
+                &Contact {
+                    mu: self.cell.mu,
+                    hint: dir,
+                    band: 0.0,
+                },
+                y,
+                &mut dy,
+            );
             let mut z = *y;
             for i in 0..N {
                 z[i] += eps * dy[i];
@@ -405,7 +468,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
             let u1 = self.model.slip(&z);
             let rate = [(u1[0] - u0[0]) / eps, (u1[1] - u0[1]) / eps];
             let n = norm2(rate);
-            if !(n > 0.0) {
+            if n.is_nan() || n <= 0.0 {
                 break;
             }
             let next = [rate[0] / n, rate[1] / n];
@@ -485,7 +548,11 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
             s.entry_speed = norm2(v);
             s.entry_rev_rate_rpm = w.norm() / RADPS_PER_RPM;
         }
-        let needs_final = self.shot.samples.as_ref().is_some_and(|smp| smp.t.last().is_none_or(|&tl| tl < t));
+        let needs_final = self
+            .shot
+            .samples
+            .as_ref()
+            .is_some_and(|smp| smp.t.last().is_none_or(|&tl| tl < t));
         if needs_final {
             self.record(t, y);
         }
@@ -513,12 +580,22 @@ fn nan_shot(sample: bool) -> Shot {
         n_rejected: 0,
         n_eval: 0,
         n_events: 0,
-        samples: if sample { Some(Samples::default()) } else { None },
+        samples: if sample {
+            Some(Samples::default())
+        } else {
+            None
+        },
     }
 }
 
-
-fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lane, rel: &LaneRelease, hand: Hand, opts: &ShotOptions) -> Shot {
+fn run<const N: usize, M: BallModel<N>>(
+    model: &M,
+    map: &FrictionMap,
+    lane: &Lane,
+    rel: &LaneRelease,
+    hand: Hand,
+    opts: &ShotOptions,
+) -> Shot {
     let y0 = model.initial_state(rel);
     let ctl = model.control(opts.rtol, opts.h_max);
     let cell = map.locate(rel.x, 0.0, rel.vx, rel.vy);
@@ -533,7 +610,11 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
         arrows_y: ft(15.0),
         phase: Phase::Sliding,
         cell,
-        hint: if un > 0.0 { [u0[0] / un, u0[1] / un] } else { [0.0, 1.0] },
+        hint: if un > 0.0 {
+            [u0[0] / un, u0[1] / un]
+        } else {
+            [0.0, 1.0]
+        },
         shot: nan_shot(opts.sample_dt.is_some()),
         next_sample: 0.0,
         slip_snap: slip_snap(opts.rtol),
@@ -564,7 +645,11 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
     loop {
         if stepper.n_accepted + stepper.n_rejected + d.shot.n_events >= opts.max_steps {
             let (t, y) = (stepper.t, stepper.y);
-            d.shot.reason = format!("step limit of {} steps reached at t = {t:.4} s, {:.2} ft down the lane", opts.max_steps, y[1] / ft(1.0));
+            d.shot.reason = format!(
+                "step limit of {} steps reached at t = {t:.4} s, {:.2} ft down the lane",
+                opts.max_steps,
+                y[1] / ft(1.0)
+            );
             d.finish(Outcome::Error, t, &y, &stepper);
             return d.shot;
         }
@@ -581,14 +666,18 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
         let mut ctl = d.ctl;
         let mut capped_at_zero = false;
         if d.phase == Phase::Sliding && d.band == 0.0 && slip_start > 2.0 * d.landing {
-            let tz = d.time_to_zero_slip_from(u_start, &ystart, stepper.derivative()) * (1.0 - d.landing / slip_start.max(f64::MIN_POSITIVE));
+            let tz = d.time_to_zero_slip_from(u_start, &ystart, stepper.derivative())
+                * (1.0 - d.landing / slip_start.max(f64::MIN_POSITIVE));
             if tz < stepper.h.min(ctl.h_max) {
                 ctl.h_max = tz;
                 capped_at_zero = true;
             }
         }
         if let Err(f) = stepper.step(&seg, &ctl) {
-            d.shot.reason = format!("integration failed ({f:?}) at t = {t0:.4} s, {:.2} ft down the lane", ystart[1] / ft(1.0));
+            d.shot.reason = format!(
+                "integration failed ({f:?}) at t = {t0:.4} s, {:.2} ft down the lane",
+                ystart[1] / ft(1.0)
+            );
             d.finish(Outcome::Error, t0, &ystart, &stepper);
             return d.shot;
         }
@@ -615,28 +704,45 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
             let gb = pos_value(e, 0.0, y_end);
             if gb <= 0.0 {
                 let ga = pos_value(e, 0.0, ystart[1]).max(f64::MIN_POSITIVE);
-                let root = locate_root(0.0, ga, 1.0, gb, theta_tol, |t| pos_value(e, 0.0, dense.component(1, t)));
+                let root = locate_root(0.0, ga, 1.0, gb, theta_tol, |t| {
+                    pos_value(e, 0.0, dense.component(1, t))
+                });
                 if best.is_none_or(|(r, _)| root < r) {
                     best = Some((root, e));
                 }
             }
         }
-        let x_stops = [Stop::GutterRight, Stop::GutterLeft, Stop::CellXLo, Stop::CellXHi];
+        let x_stops = [
+            Stop::GutterRight,
+            Stop::GutterLeft,
+            Stop::CellXLo,
+            Stop::CellXHi,
+        ];
         let mut x_prev = ystart[0];
         for k in 1..=POSITION_SAMPLES {
             let th = k as f64 / POSITION_SAMPLES as f64;
             if best.is_some_and(|(r, _)| r < th - 1.0 / POSITION_SAMPLES as f64) {
                 break;
             }
-            let x = if k == POSITION_SAMPLES { stepper.y[0] } else { dense.component(0, th) };
+            let x = if k == POSITION_SAMPLES {
+                stepper.y[0]
+            } else {
+                dense.component(0, th)
+            };
             for e in x_stops {
                 let gb = pos_value(e, x, 0.0);
                 if gb <= 0.0 {
                     let ga = pos_value(e, x_prev, 0.0);
-                    let ga = if k == 1 { ga.max(f64::MIN_POSITIVE) } else { ga };
+                    let ga = if k == 1 {
+                        ga.max(f64::MIN_POSITIVE)
+                    } else {
+                        ga
+                    };
                     if ga > 0.0 {
                         let a = (k - 1) as f64 / POSITION_SAMPLES as f64;
-                        let root = locate_root(a, ga, th, gb, theta_tol, |t| pos_value(e, dense.component(0, t), 0.0));
+                        let root = locate_root(a, ga, th, gb, theta_tol, |t| {
+                            pos_value(e, dense.component(0, t), 0.0)
+                        });
                         if best.is_none_or(|(r, _)| root < r) {
                             best = Some((root, e));
                         }
@@ -660,7 +766,11 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
         }
         let mut slip_zero_found = false;
         for e in kin.into_iter().flatten() {
-            let points: &[f64] = if e == Stop::FrictionLimit { &[0.5, 1.0] } else { &[1.0] };
+            let points: &[f64] = if e == Stop::FrictionLimit {
+                &[0.5, 1.0]
+            } else {
+                &[1.0]
+            };
             let mut a = 0.0;
             let mut ga = match (e, d.margin_start) {
                 (Stop::FrictionLimit, Some(m)) => m,
@@ -676,7 +786,9 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
                     d.margin_end = Some(gb);
                 }
                 if gb <= 0.0 && ga > 0.0 {
-                    let root = locate_root(a, ga, b, gb, theta_tol, |x| d.stop_value(e, &dense.state(x)));
+                    let root = locate_root(a, ga, b, gb, theta_tol, |x| {
+                        d.stop_value(e, &dense.state(x))
+                    });
                     let accept = e != Stop::SlipZero || {
                         let speed = |th: f64| {
                             let u = d.slip(&dense.state(th));
@@ -687,7 +799,9 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
                     };
                     slip_zero_found |= accept && e == Stop::SlipZero;
                     // The exact zero wins over the slip-small threshold found in the same step.
-                    let earlier = best.is_none_or(|(r, be)| root < r || (be == Stop::SlipSmall && e == Stop::SlipZero));
+                    let earlier = best.is_none_or(|(r, be)| {
+                        root < r || (be == Stop::SlipSmall && e == Stop::SlipZero)
+                    });
                     if accept && earlier && !(e == Stop::SlipSmall && slip_zero_found) {
                         best = Some((root, e));
                     }
@@ -713,7 +827,9 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
             let gb = d.arrows_y - dense.component(1, theta_stop);
             if gb <= 0.0 {
                 let ga = (d.arrows_y - ystart[1]).max(f64::MIN_POSITIVE);
-                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| d.arrows_y - dense.component(1, x));
+                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| {
+                    d.arrows_y - dense.component(1, x)
+                });
                 d.shot.arrows_board = lane.x_to_board(dense.component(0, root), hand);
             }
         }
@@ -722,7 +838,9 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
             let gb = s * dense.component(2, theta_stop);
             if gb <= 0.0 {
                 let ga = (s * ystart[2]).max(f64::MIN_POSITIVE);
-                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| s * dense.component(2, x));
+                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| {
+                    s * dense.component(2, x)
+                });
                 d.shot.breakpoint_board = lane.x_to_board(dense.component(0, root), hand);
                 d.shot.breakpoint_distance = dense.component(1, root);
             }
@@ -753,13 +871,18 @@ fn run<const N: usize, M: BallModel<N>>(model: &M, map: &FrictionMap, lane: &Lan
                 let landed = capped_at_zero && un <= 2.0 * d.landing;
                 if un > d.slip_snap && !landed {
                     d.armed = true;
-                } else if landed || d.armed || d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0 {
+                } else if landed
+                    || d.armed
+                    || d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0
+                {
                     // The step ended where the slip vanished (the predicted zero), or a slide that
                     // began at zero slip (stick-slip) never grew past the threshold and can roll again.
                     let (te, ye) = (stepper.t, stepper.y);
                     d.shot.n_events += 1;
                     // The slip left would vanish at its present rate: that is when the ball rolls.
-                    let t_zero = te + d.time_to_zero_slip(&ye, stepper.derivative()).min(stepper.h);
+                    let t_zero = te
+                        + d.time_to_zero_slip(&ye, stepper.derivative())
+                            .min(stepper.h);
                     let yr = d.try_roll_at(&ye, t_zero);
                     d.margin_end = None;
                     stepper.restart(&d.segment(), te, yr);

@@ -165,6 +165,7 @@ def simulate(
     rtol: float = 1e-8,
     sample_dt: Optional[float] = 0.01,
     max_steps: int = 20000,
+    stick_slip_band: float = 0.01,
 ) -> Shot:
     """Simulate one shot of ``ball`` on ``pattern`` from ``release``.
 
@@ -178,6 +179,9 @@ def simulate(
         rtol: relative tolerance of the adaptive integrator.
         sample_dt: time between path samples, s; ``None`` records no path (empty arrays).
         max_steps: integrator step budget; past it the shot ends with outcome ``"error"``.
+        stick_slip_band: slip band (m/s) inside which friction is regularised when an asymmetric core
+            that rolled needs more friction than the lane gives (stick–slip); results converge as it
+            shrinks. Ordinary slides use pure Coulomb friction.
 
     Raises:
         BowlcoreError: (a ``ValueError``) for invalid values, naming the parameter.
@@ -190,7 +194,15 @@ def simulate(
         _require("lane", lane, Lane)
     used_lane = lane if lane is not None else Lane()
     d = _core.simulate(
-        ball, pattern, release, model=model, lane=used_lane, rtol=rtol, sample_dt=sample_dt, max_steps=max_steps
+        ball,
+        pattern,
+        release,
+        model=model,
+        lane=used_lane,
+        rtol=rtol,
+        sample_dt=sample_dt,
+        max_steps=max_steps,
+        stick_slip_band=stick_slip_band,
     )
     empty = np.zeros(0)
     if sample_dt is None:

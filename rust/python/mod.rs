@@ -42,20 +42,32 @@ impl PyBall {
     #[new]
     #[pyo3(signature = (mass, radius, rg, diff, int_diff = 0.0))]
     fn new(mass: f64, radius: f64, rg: f64, diff: f64, int_diff: f64) -> PyResult<Self> {
-        Ball::new(mass, radius, rg, diff, int_diff).map(|inner| PyBall { inner }).map_err(err)
+        Ball::new(mass, radius, rg, diff, int_diff)
+            .map(|inner| PyBall { inner })
+            .map_err(err)
     }
 
     /// A ball from bowler units: weight (lb), RG and differentials (in), diameter (in).
     #[staticmethod]
     #[pyo3(signature = (weight_lb, rg_in, diff_in, int_diff_in = 0.0, diameter_in = 8.55))]
-    fn from_bowler(weight_lb: f64, rg_in: f64, diff_in: f64, int_diff_in: f64, diameter_in: f64) -> PyResult<Self> {
-        Ball::from_bowler(weight_lb, rg_in, diff_in, int_diff_in, diameter_in).map(|inner| PyBall { inner }).map_err(err)
+    fn from_bowler(
+        weight_lb: f64,
+        rg_in: f64,
+        diff_in: f64,
+        int_diff_in: f64,
+        diameter_in: f64,
+    ) -> PyResult<Self> {
+        Ball::from_bowler(weight_lb, rg_in, diff_in, int_diff_in, diameter_in)
+            .map(|inner| PyBall { inner })
+            .map_err(err)
     }
 
     /// The seed paper's ball: 6.8 kg, r 10.85 cm, RG 6.35 cm, diff 0.1 cm, int_diff 0.
     #[staticmethod]
     fn paper() -> Self {
-        PyBall { inner: Ball::paper() }
+        PyBall {
+            inner: Ball::paper(),
+        }
     }
 
     /// Mass, kg.
@@ -122,7 +134,10 @@ impl PyBall {
     }
     fn __repr__(&self) -> String {
         let b = &self.inner;
-        format!("Ball(mass={}, radius={}, rg={}, diff={}, int_diff={})", b.mass, b.radius, b.rg, b.diff, b.int_diff)
+        format!(
+            "Ball(mass={}, radius={}, rg={}, diff={}, int_diff={})",
+            b.mass, b.radius, b.rg, b.diff, b.int_diff
+        )
     }
 }
 
@@ -137,7 +152,11 @@ pub struct PyRelease {
 
 fn omega3(omega: Vec<f64>) -> PyResult<[f64; 3]> {
     <[f64; 3]>::try_from(omega.as_slice()).map_err(|_| {
-        err(BowlError::InvalidShape { name: "omega".into(), got: format!("length {}", omega.len()), expected: "3 numbers (rad/s)".into() })
+        err(BowlError::InvalidShape {
+            name: "omega".into(),
+            got: format!("length {}", omega.len()),
+            expected: "3 numbers (rad/s)".into(),
+        })
     })
 }
 
@@ -145,9 +164,25 @@ fn omega3(omega: Vec<f64>) -> PyResult<[f64; 3]> {
 impl PyRelease {
     #[new]
     #[pyo3(signature = (board, angle_deg, speed, omega, hand = "right", core_angle_deg = 0.0))]
-    fn new(board: f64, angle_deg: f64, speed: f64, omega: Vec<f64>, hand: &str, core_angle_deg: f64) -> PyResult<Self> {
+    fn new(
+        board: f64,
+        angle_deg: f64,
+        speed: f64,
+        omega: Vec<f64>,
+        hand: &str,
+        core_angle_deg: f64,
+    ) -> PyResult<Self> {
         let hand = Hand::parse(hand).map_err(err)?;
-        Release::new(board, angle_deg, speed, omega3(omega)?, hand, core_angle_deg).map(|inner| PyRelease { inner }).map_err(err)
+        Release::new(
+            board,
+            angle_deg,
+            speed,
+            omega3(omega)?,
+            hand,
+            core_angle_deg,
+        )
+        .map(|inner| PyRelease { inner })
+        .map_err(err)
     }
 
     /// A release in bowler units: speed (mph), rev rate (rpm), axis rotation and tilt (deg) relative
@@ -166,9 +201,18 @@ impl PyRelease {
         core_angle_deg: f64,
     ) -> PyResult<Self> {
         let hand = Hand::parse(hand).map_err(err)?;
-        Release::from_bowler(board, angle_deg, speed_mph, rev_rate_rpm, axis_rotation_deg, axis_tilt_deg, hand, core_angle_deg)
-            .map(|inner| PyRelease { inner })
-            .map_err(err)
+        Release::from_bowler(
+            board,
+            angle_deg,
+            speed_mph,
+            rev_rate_rpm,
+            axis_rotation_deg,
+            axis_tilt_deg,
+            hand,
+            core_angle_deg,
+        )
+        .map(|inner| PyRelease { inner })
+        .map_err(err)
     }
 
     /// The seed paper's release (8 m/s, ω = (−30, −30, 10) rad/s, right hand) on `board` at `angle_deg`.
@@ -176,16 +220,25 @@ impl PyRelease {
     #[pyo3(signature = (board = 11.5, angle_deg = 1.8))]
     fn paper(board: f64, angle_deg: f64) -> PyResult<Self> {
         let p = Release::paper(board, angle_deg);
-        Release::new(board, angle_deg, p.speed, p.omega.into(), Hand::Right, 0.0).map(|inner| PyRelease { inner }).map_err(err)
+        Release::new(board, angle_deg, p.speed, p.omega.into(), Hand::Right, 0.0)
+            .map(|inner| PyRelease { inner })
+            .map_err(err)
     }
 
     /// A copy with another board and/or launch angle.
     #[pyo3(signature = (board = None, angle_deg = None))]
     fn with_line(&self, board: Option<f64>, angle_deg: Option<f64>) -> PyResult<Self> {
         let r = self.inner;
-        Release::new(board.unwrap_or(r.board), angle_deg.unwrap_or(r.angle_deg), r.speed, r.omega.into(), r.hand, r.core_angle_deg)
-            .map(|inner| PyRelease { inner })
-            .map_err(err)
+        Release::new(
+            board.unwrap_or(r.board),
+            angle_deg.unwrap_or(r.angle_deg),
+            r.speed,
+            r.omega.into(),
+            r.hand,
+            r.core_angle_deg,
+        )
+        .map(|inner| PyRelease { inner })
+        .map_err(err)
     }
 
     /// Starting board (bowler's count).
@@ -267,16 +320,28 @@ impl PyLane {
     #[pyo3(signature = (length_ft = 60.0, boards = 39, width_in = 41.5))]
     fn new(length_ft: f64, boards: i64, width_in: f64) -> PyResult<Self> {
         if !(1..=1000).contains(&boards) {
-            return Err(err(BowlError::invalid("boards", boards, "must be in [1, 1000]")));
+            return Err(err(BowlError::invalid(
+                "boards",
+                boards,
+                "must be in [1, 1000]",
+            )));
         }
         crate::error::positive("width_in", width_in).map_err(err)?;
         crate::error::positive("length_ft", length_ft).map_err(err)?;
-        Lane::new(length_ft * M_PER_FT, boards as u32, width_in * M_PER_IN / boards as f64).map(|inner| PyLane { inner }).map_err(err)
+        Lane::new(
+            length_ft * M_PER_FT,
+            boards as u32,
+            width_in * M_PER_IN / boards as f64,
+        )
+        .map(|inner| PyLane { inner })
+        .map_err(err)
     }
     /// The seed paper's lane: 39 boards of 2.74 cm.
     #[staticmethod]
     fn paper() -> Self {
-        PyLane { inner: Lane::paper() }
+        PyLane {
+            inner: Lane::paper(),
+        }
     }
     /// Foul line to head pin, m.
     #[getter]
@@ -306,7 +371,9 @@ impl PyLane {
     /// Lane-frame x (m; 0 at the centre board, + toward the right gutter) of a ball on `board`.
     #[pyo3(signature = (board, hand = "right"))]
     fn board_to_x(&self, board: f64, hand: &str) -> PyResult<f64> {
-        Ok(self.inner.board_to_x(board, Hand::parse(hand).map_err(err)?))
+        Ok(self
+            .inner
+            .board_to_x(board, Hand::parse(hand).map_err(err)?))
     }
     /// Board (bowler's count) of a ball centred at lane-frame `x` (m).
     #[pyo3(signature = (x, hand = "right"))]
@@ -314,7 +381,12 @@ impl PyLane {
         Ok(self.inner.x_to_board(x, Hand::parse(hand).map_err(err)?))
     }
     fn __repr__(&self) -> String {
-        format!("Lane(length_ft={}, boards={}, width_in={})", self.length_ft(), self.inner.boards, self.inner.width() / M_PER_IN)
+        format!(
+            "Lane(length_ft={}, boards={}, width_in={})",
+            self.length_ft(),
+            self.inner.boards,
+            self.inner.width() / M_PER_IN
+        )
     }
 }
 
@@ -329,7 +401,11 @@ fn integral_board(name: String, v: f64) -> PyResult<u32> {
     if v.is_finite() && v.fract() == 0.0 && (1.0..=1000.0).contains(&v) {
         Ok(v as u32)
     } else {
-        Err(err(BowlError::invalid(name, v, "must be a whole board number >= 1")))
+        Err(err(BowlError::invalid(
+            name,
+            v,
+            "must be a whole board number >= 1",
+        )))
     }
 }
 
@@ -339,7 +415,12 @@ impl PyOilPattern {
     /// counted from the right gutter; distances in feet from the foul line; dry μ elsewhere.
     #[staticmethod]
     #[pyo3(signature = (zones, dry_mu = 0.2, name = "custom", lane = None))]
-    fn from_zones(zones: Vec<Vec<f64>>, dry_mu: f64, name: &str, lane: Option<PyRef<'_, PyLane>>) -> PyResult<Self> {
+    fn from_zones(
+        zones: Vec<Vec<f64>>,
+        dry_mu: f64,
+        name: &str,
+        lane: Option<PyRef<'_, PyLane>>,
+    ) -> PyResult<Self> {
         let lane = lane_or_default(lane);
         let mut zs = Vec::with_capacity(zones.len());
         for (i, z) in zones.iter().enumerate() {
@@ -358,18 +439,29 @@ impl PyOilPattern {
                 mu: z[4],
             });
         }
-        OilPattern::from_zones(name, &zs, dry_mu, &lane).map(|inner| PyOilPattern { inner }).map_err(err)
+        OilPattern::from_zones(name, &zs, dry_mu, &lane)
+            .map(|inner| PyOilPattern { inner })
+            .map_err(err)
     }
 
     /// A pattern from a grid `mu[row, board]`: rows of `foot_step` ft from the foul line, one column
     /// per board with board 1 (right gutter) first; dry beyond the last row.
     #[staticmethod]
     #[pyo3(signature = (mu, dry_mu = 0.2, foot_step = 1.0, name = "grid", lane = None))]
-    fn from_grid(py: Python<'_>, mu: &Bound<'_, PyAny>, dry_mu: f64, foot_step: f64, name: &str, lane: Option<PyRef<'_, PyLane>>) -> PyResult<Self> {
+    fn from_grid(
+        py: Python<'_>,
+        mu: &Bound<'_, PyAny>,
+        dry_mu: f64,
+        foot_step: f64,
+        name: &str,
+        lane: Option<PyRef<'_, PyLane>>,
+    ) -> PyResult<Self> {
         let lane = lane_or_default(lane);
         let np = py.import("numpy")?;
         let arr = np.call_method1("asarray", (mu, np.getattr("float64")?))?;
-        let arr = arr.cast_into::<numpy::PyArrayDyn<f64>>().map_err(|e| PyErr::from(e))?;
+        let arr = arr
+            .cast_into::<numpy::PyArrayDyn<f64>>()
+            .map_err(PyErr::from)?;
         let shape = arr.shape().to_vec();
         if shape.len() != 2 {
             return Err(err(BowlError::InvalidShape {
@@ -379,7 +471,9 @@ impl PyOilPattern {
             }));
         }
         let data: Vec<f64> = arr.readonly().as_array().iter().copied().collect();
-        OilPattern::from_grid(name, &data, shape[0], shape[1], foot_step, dry_mu, &lane).map(|inner| PyOilPattern { inner }).map_err(err)
+        OilPattern::from_grid(name, &data, shape[0], shape[1], foot_step, dry_mu, &lane)
+            .map(|inner| PyOilPattern { inner })
+            .map_err(err)
     }
 
     /// Name.
@@ -405,24 +499,46 @@ impl PyOilPattern {
     /// The zones `(first_board, last_board, start_ft, end_ft, mu)` (empty for a grid pattern).
     #[getter]
     fn zones(&self) -> Vec<(u32, u32, f64, f64, f64)> {
-        self.inner.zones.iter().map(|z| (z.first_board, z.last_board, z.start_ft, z.end_ft, z.mu)).collect()
+        self.inner
+            .zones
+            .iter()
+            .map(|z| (z.first_board, z.last_board, z.start_ft, z.end_ft, z.mu))
+            .collect()
     }
     /// μ at boards (continuous, from the right gutter: board b spans [b − 1, b]) and distances (ft).
-    fn mu_at<'py>(&self, py: Python<'py>, board: PyReadonlyArray1<'py, f64>, feet: PyReadonlyArray1<'py, f64>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    fn mu_at<'py>(
+        &self,
+        py: Python<'py>,
+        board: PyReadonlyArray1<'py, f64>,
+        feet: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (b, f) = (board.as_slice()?, feet.as_slice()?);
         if b.len() != f.len() {
-            return Err(err(BowlError::InvalidShape { name: "feet".into(), got: format!("length {}", f.len()), expected: format!("length of board ({})", b.len()) }));
+            return Err(err(BowlError::InvalidShape {
+                name: "feet".into(),
+                got: format!("length {}", f.len()),
+                expected: format!("length of board ({})", b.len()),
+            }));
         }
-        Ok(b.iter().zip(f).map(|(&b, &f)| self.inner.mu_at_board_ft(b, f)).collect::<Vec<_>>().into_pyarray(py))
+        Ok(b.iter()
+            .zip(f)
+            .map(|(&b, &f)| self.inner.mu_at_board_ft(b, f))
+            .collect::<Vec<_>>()
+            .into_pyarray(py))
     }
     fn __repr__(&self) -> String {
-        format!("OilPattern(name={:?}, length_ft={}, dry_mu={})", self.inner.name, self.inner.length_ft(), self.inner.dry_mu)
+        format!(
+            "OilPattern(name={:?}, length_ft={}, dry_mu={})",
+            self.inner.name,
+            self.inner.length_ft(),
+            self.inner.dry_mu
+        )
     }
 }
 
 /// Simulate one shot; returns a dict of metrics and sampled arrays (see `bowlcore.Shot`).
 #[pyfunction]
-#[pyo3(signature = (ball, pattern, release, *, model = "rigid", lane = None, rtol = 1e-8, sample_dt = Some(0.01), max_steps = 20000, h_max = 0.25))]
+#[pyo3(signature = (ball, pattern, release, *, model = "rigid", lane = None, rtol = 1e-8, sample_dt = Some(0.01), max_steps = 20000, h_max = 0.25, stick_slip_band = shot::STICK_SLIP_BAND))]
 #[allow(clippy::too_many_arguments)]
 fn simulate<'py>(
     py: Python<'py>,
@@ -435,15 +551,29 @@ fn simulate<'py>(
     sample_dt: Option<f64>,
     max_steps: i64,
     h_max: f64,
+    stick_slip_band: f64,
 ) -> PyResult<Bound<'py, PyDict>> {
     let model = ModelKind::parse(model).map_err(err)?;
     if max_steps < 1 {
-        return Err(err(BowlError::invalid("max_steps", max_steps, "must be >= 1")));
+        return Err(err(BowlError::invalid(
+            "max_steps",
+            max_steps,
+            "must be >= 1",
+        )));
     }
     let lane = lane_or_default(lane);
-    let opts = ShotOptions { model, rtol, h_max, max_steps: max_steps as u64, sample_dt };
+    let opts = ShotOptions {
+        stick_slip_band,
+        model,
+        rtol,
+        h_max,
+        max_steps: max_steps as u64,
+        sample_dt,
+    };
     let (b, p, r) = (ball.inner, pattern.inner.clone(), release.inner);
-    let shot = py.detach(move || shot::simulate(&b, &p, &r, &lane, &opts)).map_err(err)?;
+    let shot = py
+        .detach(move || shot::simulate(&b, &p, &r, &lane, &opts))
+        .map_err(err)?;
     let d = PyDict::new(py);
     d.set_item("outcome", shot.outcome.name())?;
     d.set_item("reason", &shot.reason)?;
@@ -463,7 +593,10 @@ fn simulate<'py>(
     ] {
         d.set_item(k, v)?;
     }
-    d.set_item("end_position_m", (shot.end_position[0], shot.end_position[1]))?;
+    d.set_item(
+        "end_position_m",
+        (shot.end_position[0], shot.end_position[1]),
+    )?;
     d.set_item("n_steps", shot.n_steps)?;
     d.set_item("n_rejected", shot.n_rejected)?;
     d.set_item("n_eval", shot.n_eval)?;
@@ -475,13 +608,27 @@ fn simulate<'py>(
         d.set_item("y", s.y.into_pyarray(py))?;
         d.set_item("vx", s.vx.into_pyarray(py))?;
         d.set_item("vy", s.vy.into_pyarray(py))?;
-        let rows3 = |v: Vec<[f64; 3]>| Array2::from_shape_vec((n, 3), v.into_iter().flatten().collect()).map_err(|e| PyValueError::new_err(e.to_string()));
-        let u = Array2::from_shape_vec((n, 2), s.slip.iter().flatten().copied().collect()).map_err(|e| PyValueError::new_err(e.to_string()))?;
-        d.set_item("slip_speed", s.slip.iter().map(|u| crate::dynamics::norm2(*u)).collect::<Vec<_>>().into_pyarray(py))?;
+        let rows3 = |v: Vec<[f64; 3]>| {
+            Array2::from_shape_vec((n, 3), v.into_iter().flatten().collect())
+                .map_err(|e| PyValueError::new_err(e.to_string()))
+        };
+        let u = Array2::from_shape_vec((n, 2), s.slip.iter().flatten().copied().collect())
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        d.set_item(
+            "slip_speed",
+            s.slip
+                .iter()
+                .map(|u| crate::dynamics::norm2(*u))
+                .collect::<Vec<_>>()
+                .into_pyarray(py),
+        )?;
         d.set_item("slip", u.into_pyarray(py))?;
         d.set_item("energy", s.energy.into_pyarray(py))?;
         d.set_item("omega", rows3(s.omega)?.into_pyarray(py))?;
-        d.set_item("contact_momentum", rows3(s.contact_momentum)?.into_pyarray(py))?;
+        d.set_item(
+            "contact_momentum",
+            rows3(s.contact_momentum)?.into_pyarray(py),
+        )?;
         d.set_item("mu", s.mu.into_pyarray(py))?;
         d.set_item("phase", s.phase.into_pyarray(py))?;
     }

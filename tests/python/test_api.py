@@ -11,13 +11,13 @@ import math
 from collections.abc import Callable
 from typing import Any
 
+import bowlcore
 import numpy as np
 import pytest
+from bowlcore import Ball, BowlcoreError, Lane, OilPattern, Release, patterns
 from hypothesis import given, settings
 from hypothesis import strategies as st
-
-import bowlcore
-from bowlcore import Ball, BowlcoreError, Lane, OilPattern, Release, patterns
+from numpy.typing import NDArray
 
 PRESETS = patterns.names()
 SYMMETRIC_PRESETS = ["flat", "short", "long"]
@@ -174,7 +174,9 @@ def test_board_x_round_trip(hand: str) -> None:
     assert lane.x_to_board(0.0, hand) == pytest.approx(20.0, abs=1e-12)
     sign = 1.0 if hand == "right" else -1.0
     # Board 1 is on the hand side (+x for a right-hander), half a board in from the gutter.
-    assert lane.board_to_x(1.0, hand) == pytest.approx(sign * (lane.width / 2 - lane.board_width / 2), rel=1e-12)
+    assert lane.board_to_x(1.0, hand) == pytest.approx(
+        sign * (lane.width / 2 - lane.board_width / 2), rel=1e-12
+    )
     assert lane.board_to_x(0.5, hand) == pytest.approx(sign * lane.width / 2, rel=1e-12)
     for board in np.linspace(0.5, 39.5, 53):
         x = lane.board_to_x(float(board), hand)
@@ -197,7 +199,19 @@ def check_shot_arrays(s: bowlcore.Shot) -> None:
     assert s.omega.shape == (n, 3)
     assert s.slip.shape == (n, 2)
     assert s.contact_momentum.shape == (n, 3)
-    for name in ("t", "x", "y", "vx", "vy", "slip_speed", "energy", "mu", "omega", "slip", "contact_momentum"):
+    for name in (
+        "t",
+        "x",
+        "y",
+        "vx",
+        "vy",
+        "slip_speed",
+        "energy",
+        "mu",
+        "omega",
+        "slip",
+        "contact_momentum",
+    ):
         assert np.all(np.isfinite(getattr(s, name))), name
     assert set(np.unique(s.phase).tolist()) <= {0, 1}
 
@@ -287,7 +301,9 @@ def test_oil_pattern_queries() -> None:
     grid[:, 0] = 0.15  # board 1 (right gutter) drier
     g = OilPattern.from_grid(grid, dry_mu=0.25, name="g")
     assert g.name == "g" and g.zones == [] and g.length_ft == pytest.approx(10.0)
-    np.testing.assert_array_equal(g.mu_at(np.array([0.5, 1.5, 20.0]), np.array([5.0, 5.0, 12.0])), [0.15, 0.05, 0.25])
+    np.testing.assert_array_equal(
+        g.mu_at(np.array([0.5, 1.5, 20.0]), np.array([5.0, 5.0, 12.0])), [0.15, 0.05, 0.25]
+    )
 
 
 # ---------------------------------------------------------------------------------------------
@@ -426,7 +442,9 @@ def test_simulate_rejects_bad_options(kwargs: dict[str, Any], name: str) -> None
 @pytest.mark.parametrize("hand", ["right", "left"])
 def test_simulate_rejects_board_off_the_lane(board: float, hand: str) -> None:
     release = Release(board, 1.8, 8.0, (-30, -30, 10), hand=hand)  # valid on its own
-    raises_naming(BowlcoreError, "board", lambda: bowlcore.simulate(Ball.paper(), patterns.load("flat"), release))
+    raises_naming(
+        BowlcoreError, "board", lambda: bowlcore.simulate(Ball.paper(), patterns.load("flat"), release)
+    )
 
 
 def test_simulate_rejects_wrong_types() -> None:
@@ -482,7 +500,7 @@ def test_from_zones_rejects_bad_dry_mu_and_accepts_adjacent_zones() -> None:
         (np.full((70, 39), 0.04), "mu"),  # longer than the lane
     ],
 )
-def test_from_grid_rejects_bad_shape(grid: np.ndarray, name: str) -> None:  # type: ignore[type-arg]
+def test_from_grid_rejects_bad_shape(grid: NDArray[np.float64], name: str) -> None:
     raises_naming(BowlcoreError, name, lambda: OilPattern.from_grid(grid))
 
 
@@ -492,7 +510,9 @@ def test_from_grid_rejects_bad_values(value: float) -> None:
     grid[3, 5] = value
     e = raises_naming(BowlcoreError, "mu", lambda: OilPattern.from_grid(grid))
     assert "[3, 5]" in str(e)
-    raises_naming(BowlcoreError, "foot_step", lambda: OilPattern.from_grid(np.full((10, 39), 0.04), foot_step=0))
+    raises_naming(
+        BowlcoreError, "foot_step", lambda: OilPattern.from_grid(np.full((10, 39), 0.04), foot_step=0)
+    )
 
 
 def test_load_unknown_pattern() -> None:
