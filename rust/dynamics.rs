@@ -57,6 +57,10 @@ pub trait BallModel<const N: usize>: Sync {
     /// The acceleration (m/s²) rolling needs from friction, or `None` if rolling never needs any
     /// (an isotropic ball, or the paper's straight-line rolling).
     fn rolling_accel(&self, y: &[f64; N]) -> Option<[f64; 2]>;
+    /// An upper bound on how fast the slip speed can fall while sliding on `mu` (m/s²):
+    /// `μ g (1 + m r²/I_min) + r |ω|² (I_max − I_min)/I_min`. Lets the driver skip predicting the
+    /// zero of the slip when it cannot come within the next step.
+    fn max_slip_deceleration(&self, mu: f64, y: &[f64; N]) -> f64;
     /// Whether rolling can need more friction than the lane gives (so the friction limit is checked).
     fn rolling_needs_friction(&self) -> bool;
     /// Bring the state back onto its manifold after a step (unit quaternion); a no-op by default.
@@ -116,11 +120,26 @@ impl Rigid {
         }
     }
 
+    /// Body→lane rotation matrix of the (not necessarily unit) quaternion in `y[7..11]`:
+    /// the unit-quaternion formula with `2/|q|²` in place of 2, so no square root is needed.
     #[inline]
     fn rotation(y: &[f64; 11]) -> Matrix3<f64> {
-        UnitQuaternion::from_quaternion(Quaternion::new(y[7], y[8], y[9], y[10]))
-            .to_rotation_matrix()
-            .into_inner()
+        let (w, i, j, k) = (y[7], y[8], y[9], y[10]);
+        let s = 2.0 / (w * w + i * i + j * j + k * k);
+        let (ii, jj, kk) = (s * i * i, s * j * j, s * k * k);
+        let (ij, ik, jk) = (s * i * j, s * i * k, s * j * k);
+        let (wi, wj, wk) = (s * w * i, s * w * j, s * w * k);
+        Matrix3::new(
+            1.0 - jj - kk,
+            ij - wk,
+            ik + wj,
+            ij + wk,
+            1.0 - ii - kk,
+            jk - wi,
+            ik - wj,
+            jk + wi,
+            1.0 - ii - jj,
+        )
     }
 
     /// Lane-frame inertia tensor `R·I_b·Rᵀ`.
@@ -253,6 +272,13 @@ impl BallModel<11> for Rigid {
 
     fn rolling_needs_friction(&self) -> bool {
         self.anisotropy > 0.0
+    }
+
+    fn max_slip_deceleration(&self, mu: f64, y: &[f64; 11]) -> f64 {
+        let imin = self.ib.min();
+        let l2 = y[4] * y[4] + y[5] * y[5] + y[6] * y[6];
+        mu * G * (1.0 + self.m * self.r * self.r / imin)
+            + self.r * (l2 / (imin * imin)) * self.anisotropy
     }
 
     fn normalize(&self, y: &mut [f64; 11]) {
@@ -420,6 +446,12 @@ impl BallModel<7> for Paper {
 
     fn rolling_needs_friction(&self) -> bool {
         false
+    }
+
+    fn max_slip_deceleration(&self, mu: f64, y: &[f64; 7]) -> f64 {
+        let (imin, imax) = (self.i.min(), self.i.max());
+        let w2 = y[4] * y[4] + y[5] * y[5] + y[6] * y[6];
+        mu * G * (1.0 + self.m * self.r * self.r / imin) + self.r * w2 * (imax - imin) / imin
     }
 
     fn control(&self, rtol: f64, h_max: f64) -> Control<7> {

@@ -139,18 +139,6 @@ pub struct Dopri<const N: usize> {
     pub n_eval: u64,
 }
 
-#[inline]
-fn comb<const N: usize>(y: &[f64; N], h: f64, terms: &[(f64, &[f64; N])]) -> [f64; N] {
-    let mut out = *y;
-    for (c, k) in terms {
-        let hc = h * c;
-        for i in 0..N {
-            out[i] += hc * k[i];
-        }
-    }
-    out
-}
-
 impl<const N: usize> Dopri<N> {
     /// Start at `(t, y)` with a first step `h` (if `h <= 0`, Hairer's initial-step heuristic picks one).
     pub fn new<S: System<N>>(sys: &S, t: f64, y: [f64; N], h: f64, ctl: &Control<N>) -> Self {
@@ -221,7 +209,10 @@ impl<const N: usize> Dopri<N> {
             0.01 * d0 / d1
         };
         let h0 = h0.min(ctl.h_max);
-        let y1 = comb(&self.y, h0, &[(1.0, &self.k1)]);
+        let mut y1 = self.y;
+        for i in 0..N {
+            y1[i] += h0 * self.k1[i];
+        }
         let mut f1 = [0.0; N];
         sys.rhs(self.t + h0, &y1, &mut f1);
         self.n_eval += 1;
@@ -253,44 +244,45 @@ impl<const N: usize> Dopri<N> {
             let mut k5 = [0.0; N];
             let mut k6 = [0.0; N];
             let mut k7 = [0.0; N];
-            sys.rhs(t + C2 * h, &comb(&y, h, &[(A21, &k1)]), &mut k2);
-            sys.rhs(t + C3 * h, &comb(&y, h, &[(A31, &k1), (A32, &k2)]), &mut k3);
-            sys.rhs(
-                t + C4 * h,
-                &comb(&y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
-                &mut k4,
-            );
-            sys.rhs(
-                t + C5 * h,
-                &comb(&y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
-                &mut k5,
-            );
-            let ys = comb(
-                &y,
-                h,
-                &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
-            );
-            sys.rhs(t + h, &ys, &mut k6);
-            let y1 = comb(
-                &y,
-                h,
-                &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
-            );
+            // Stage states, one fused loop each.
+            let mut z = [0.0; N];
+            for i in 0..N {
+                z[i] = y[i] + h * (A21 * k1[i]);
+            }
+            sys.rhs(t + C2 * h, &z, &mut k2);
+            for i in 0..N {
+                z[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
+            }
+            sys.rhs(t + C3 * h, &z, &mut k3);
+            for i in 0..N {
+                z[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            }
+            sys.rhs(t + C4 * h, &z, &mut k4);
+            for i in 0..N {
+                z[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            }
+            sys.rhs(t + C5 * h, &z, &mut k5);
+            for i in 0..N {
+                z[i] = y[i]
+                    + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            }
+            sys.rhs(t + h, &z, &mut k6);
+            let mut y1 = [0.0; N];
+            for i in 0..N {
+                y1[i] = y[i]
+                    + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            }
             sys.rhs(t + h, &y1, &mut k7);
             self.n_eval += 6;
-            let mut errv = [0.0; N];
             let mut sq = 0.0;
-            let mut n = 0.0;
             for i in 0..N {
-                errv[i] = h
+                let e = h
                     * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-                if ctl.weight[i] > 0.0 {
-                    let sc = ctl.atol[i] + ctl.rtol * y[i].abs().max(y1[i].abs());
-                    let e = ctl.weight[i] * errv[i] / sc;
-                    sq += e * e;
-                    n += 1.0;
-                }
+                let sc = ctl.atol[i] + ctl.rtol * y[i].abs().max(y1[i].abs());
+                let e = ctl.weight[i] * e / sc;
+                sq += e * e;
             }
+            let n = ctl.weight.iter().filter(|w| **w > 0.0).count() as f64;
             let err = if n > 0.0 { (sq / n).sqrt() } else { 0.0 };
             if !err.is_finite() || y1.iter().any(|v| !v.is_finite()) {
                 // Treat as a failed step: shrink hard and retry; give up if it keeps happening.

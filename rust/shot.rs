@@ -665,10 +665,15 @@ fn run<const N: usize, M: BallModel<N>>(
         // straddle the kink of u/|u| (an isotropic ball's slip falls linearly: the prediction is exact).
         let mut ctl = d.ctl;
         let mut capped_at_zero = false;
-        if d.phase == Phase::Sliding && d.band == 0.0 && slip_start > 2.0 * d.landing {
+        let h_next = stepper.h.min(ctl.h_max);
+        if d.phase == Phase::Sliding
+            && d.band == 0.0
+            && slip_start > 2.0 * d.landing
+            && slip_start < 1.5 * h_next * model.max_slip_deceleration(d.cell.mu, &ystart)
+        {
             let tz = d.time_to_zero_slip_from(u_start, &ystart, stepper.derivative())
                 * (1.0 - d.landing / slip_start.max(f64::MIN_POSITIVE));
-            if tz < stepper.h.min(ctl.h_max) {
+            if tz < h_next {
                 ctl.h_max = tz;
                 capped_at_zero = true;
             }

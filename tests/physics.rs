@@ -247,14 +247,14 @@ fn isotropic_slip_never_grows_and_never_turns_while_sliding() {
             s.t[k]
         );
         prev = n;
-        if n > 1e-6 {
-            let cross = (u[0] * u0[1] - u[1] * u0[0]) / (n * n0);
-            assert!(
-                cross.abs() < 1e-9,
-                "slip direction turned by {cross} rad at t = {}",
-                s.t[k]
-            );
-        }
+        // The slip component across the initial direction stays at round-off of the velocities
+        // (≈ 1e-15 m/s per operation): the direction never turns.
+        let across = (u[0] * u0[1] - u[1] * u0[0]) / n0;
+        assert!(
+            across.abs() < 1e-11,
+            "slip across its initial direction is {across} m/s at t = {}",
+            s.t[k]
+        );
     }
 }
 
