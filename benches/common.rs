@@ -8,9 +8,7 @@ const PATTERNS_JSON: &str = include_str!("../python/bowlcore/data/patterns.json"
 
 /// The preset `name` (`flat`, `short`, `long`) from `patterns.json`.
 pub fn preset(name: &str, lane: &Lane) -> OilPattern {
-    let start = PATTERNS_JSON
-        .find(&format!("\"{name}\": {{"))
-        .unwrap_or_else(|| panic!("no preset {name}"));
+    let start = PATTERNS_JSON.find(&format!("\"{name}\": {{")).unwrap_or_else(|| panic!("no preset {name}"));
     let body = &PATTERNS_JSON[start..];
     let dry = number_after(body, "\"dry_mu\":");
     let zstart = body.find("\"zones\":").expect("zones") + "\"zones\":".len();
@@ -51,12 +49,5 @@ pub fn preset(name: &str, lane: &Lane) -> OilPattern {
 
 fn number_after(s: &str, key: &str) -> f64 {
     let i = s.find(key).expect("key") + key.len();
-    s[i..]
-        .trim_start()
-        .split([',', '\n'])
-        .next()
-        .unwrap()
-        .trim()
-        .parse()
-        .unwrap()
+    s[i..].trim_start().split([',', '\n']).next().unwrap().trim().parse().unwrap()
 }

@@ -16,11 +16,7 @@ fn shots(c: &mut Criterion) {
         let pattern = common::preset(name, &lane);
         for (model, mname) in [(ModelKind::Rigid, "rigid"), (ModelKind::Paper, "paper")] {
             for rtol in [1e-6, 1e-9] {
-                let opts = ShotOptions {
-                    model,
-                    rtol,
-                    ..Default::default()
-                };
+                let opts = ShotOptions { model, rtol, ..Default::default() };
                 let s = simulate(&ball, &pattern, &release, &lane, &opts).unwrap();
                 println!(
                     "{mname}/{name}/rtol={rtol:e}: outcome {}, {} steps ({} rejected), {} evaluations, {} events, entry board {:.3}",
@@ -33,14 +29,7 @@ fn shots(c: &mut Criterion) {
                 );
                 group.bench_function(format!("{mname}/{name}/rtol={rtol:e}"), |b| {
                     b.iter(|| {
-                        simulate(
-                            black_box(&ball),
-                            black_box(&pattern),
-                            black_box(&release),
-                            &lane,
-                            &opts,
-                        )
-                        .unwrap()
+                        simulate(black_box(&ball), black_box(&pattern), black_box(&release), &lane, &opts).unwrap()
                     })
                 });
             }

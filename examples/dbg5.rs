@@ -4,27 +4,9 @@ fn main() {
     let pat = OilPattern::from_zones(
         "short",
         &[
-            Zone {
-                first_board: 8,
-                last_board: 32,
-                start_ft: 0.0,
-                end_ft: 35.0,
-                mu: 0.04,
-            },
-            Zone {
-                first_board: 3,
-                last_board: 7,
-                start_ft: 0.0,
-                end_ft: 35.0,
-                mu: 0.1,
-            },
-            Zone {
-                first_board: 33,
-                last_board: 37,
-                start_ft: 0.0,
-                end_ft: 35.0,
-                mu: 0.1,
-            },
+            Zone { first_board: 8, last_board: 32, start_ft: 0.0, end_ft: 35.0, mu: 0.04 },
+            Zone { first_board: 3, last_board: 7, start_ft: 0.0, end_ft: 35.0, mu: 0.1 },
+            Zone { first_board: 33, last_board: 37, start_ft: 0.0, end_ft: 35.0, mu: 0.1 },
         ],
         0.2,
         &lane,
@@ -36,11 +18,7 @@ fn main() {
         &pat,
         &Release::paper(11.5, 1.8),
         &lane,
-        &ShotOptions {
-            rtol: 1e-9,
-            sample_dt: Some(0.005),
-            ..Default::default()
-        },
+        &ShotOptions { rtol: 1e-9, sample_dt: Some(0.005), ..Default::default() },
     )
     .unwrap();
     let sm = s.samples.unwrap();
@@ -51,14 +29,8 @@ fn main() {
         let n = (u[0] * u[0] + u[1] * u[1]).sqrt();
         let a = (u[0] * u0[1] - u[1] * u0[0]) / n0;
         if a.abs() > 1e-12 || k % 40 == 0 {
-            println!(
-                "t {:.4} phase {} |u| {:.3e} across {:.3e} mu {}",
-                sm.t[k], sm.phase[k], n, a, sm.mu[k]
-            );
+            println!("t {:.4} phase {} |u| {:.3e} across {:.3e} mu {}", sm.t[k], sm.phase[k], n, a, sm.mu[k]);
         }
     }
-    println!(
-        "troll {} steps {} events {}",
-        s.t_roll, s.n_steps, s.n_events
-    );
+    println!("troll {} steps {} events {}", s.t_roll, s.n_steps, s.n_events);
 }

@@ -30,55 +30,26 @@ impl Ball {
         positive("mass", mass)?;
         positive("radius", radius)?;
         if !(rg.is_finite() && rg > 0.0 && rg < radius) {
-            return Err(BowlError::invalid(
-                "rg",
-                rg,
-                format!("must be finite and in (0, radius = {radius})"),
-            ));
+            return Err(BowlError::invalid("rg", rg, format!("must be finite and in (0, radius = {radius})")));
         }
         non_negative("diff", diff)?;
         non_negative("int_diff", int_diff)?;
         if rg + diff >= radius {
-            return Err(BowlError::invalid(
-                "diff",
-                diff,
-                format!("rg + diff must be < radius = {radius}"),
-            ));
+            return Err(BowlError::invalid("diff", diff, format!("rg + diff must be < radius = {radius}")));
         }
         if int_diff > diff {
-            return Err(BowlError::invalid(
-                "int_diff",
-                int_diff,
-                format!("must be <= diff = {diff}"),
-            ));
+            return Err(BowlError::invalid("int_diff", int_diff, format!("must be <= diff = {diff}")));
         }
-        Ok(Ball {
-            mass,
-            radius,
-            rg,
-            diff,
-            int_diff,
-        })
+        Ok(Ball { mass, radius, rg, diff, int_diff })
     }
 
     /// A ball from bowler units: weight in pounds, RG and differentials in inches, diameter in
     /// inches (8.5–8.595 in is legal; 8.55 in is a typical value).
-    pub fn from_bowler(
-        weight_lb: f64,
-        rg_in: f64,
-        diff_in: f64,
-        int_diff_in: f64,
-        diameter_in: f64,
-    ) -> Result<Self> {
+    pub fn from_bowler(weight_lb: f64, rg_in: f64, diff_in: f64, int_diff_in: f64, diameter_in: f64) -> Result<Self> {
         positive("weight_lb", weight_lb)?;
         positive("diameter_in", diameter_in)?;
-        let b = Ball::new(
-            weight_lb * KG_PER_LB,
-            inch(diameter_in) / 2.0,
-            inch(rg_in),
-            inch(diff_in),
-            inch(int_diff_in),
-        );
+        let b =
+            Ball::new(weight_lb * KG_PER_LB, inch(diameter_in) / 2.0, inch(rg_in), inch(diff_in), inch(int_diff_in));
         // Re-label errors with the bowler-unit parameter names.
         b.map_err(|e| match e {
             BowlError::InvalidParameter { name, allowed, .. } => {
@@ -101,11 +72,7 @@ impl Ball {
     pub fn principal_inertia(&self) -> Vector3<f64> {
         let m = self.mass;
         let high = self.rg + self.diff;
-        Vector3::new(
-            m * high * high,
-            m * self.rg * self.rg,
-            m * (high - self.int_diff).powi(2),
-        )
+        Vector3::new(m * high * high, m * self.rg * self.rg, m * (high - self.int_diff).powi(2))
     }
 
     /// The paper's principal moments on the same axes: `I_x' = m(RG+Diff)²`, `I_y' = m·RG²`,
@@ -113,21 +80,11 @@ impl Ball {
     pub fn paper_inertia(&self) -> Vector3<f64> {
         let m = self.mass;
         let high = self.rg + self.diff;
-        Vector3::new(
-            m * high * high,
-            m * self.rg * self.rg,
-            m * (high + self.int_diff).powi(2),
-        )
+        Vector3::new(m * high * high, m * self.rg * self.rg, m * (high + self.int_diff).powi(2))
     }
 
     /// The seed paper's ball: 6.8 kg, r = 10.85 cm, RG 6.35 cm, diff 0.1 cm, int_diff 0.
     pub fn paper() -> Self {
-        Ball {
-            mass: 6.8,
-            radius: 0.1085,
-            rg: 0.0635,
-            diff: 0.001,
-            int_diff: 0.0,
-        }
+        Ball { mass: 6.8, radius: 0.1085, rg: 0.0635, diff: 0.001, int_diff: 0.0 }
     }
 }

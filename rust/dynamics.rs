@@ -111,13 +111,7 @@ impl Rigid {
     pub fn new(ball: &Ball) -> Self {
         let ib = ball.principal_inertia();
         let (lo, hi) = (ib.min(), ib.max());
-        Rigid {
-            m: ball.mass,
-            r: ball.radius,
-            ib,
-            ib_inv: ib.map(|v| 1.0 / v),
-            anisotropy: (hi - lo) / lo,
-        }
+        Rigid { m: ball.mass, r: ball.radius, ib, ib_inv: ib.map(|v| 1.0 / v), anisotropy: (hi - lo) / lo }
     }
 
     /// Body→lane rotation matrix of the (not necessarily unit) quaternion in `y[7..11]`:
@@ -129,17 +123,7 @@ impl Rigid {
         let (ii, jj, kk) = (s * i * i, s * j * j, s * k * k);
         let (ij, ik, jk) = (s * i * j, s * i * k, s * j * k);
         let (wi, wj, wk) = (s * w * i, s * w * j, s * w * k);
-        Matrix3::new(
-            1.0 - jj - kk,
-            ij - wk,
-            ik + wj,
-            ij + wk,
-            1.0 - ii - kk,
-            jk - wi,
-            ik - wj,
-            jk + wi,
-            1.0 - ii - jj,
-        )
+        Matrix3::new(1.0 - jj - kk, ij - wk, ik + wj, ij + wk, 1.0 - ii - kk, jk - wi, ik - wj, jk + wi, 1.0 - ii - jj)
     }
 
     /// Lane-frame inertia tensor `R·I_b·Rᵀ`.
@@ -190,9 +174,7 @@ impl BallModel<11> for Rigid {
         let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), rel.phi);
         let rot = q.to_rotation_matrix().into_inner();
         let l = self.lane_inertia(&rot) * rel.omega;
-        [
-            rel.x, 0.0, rel.vx, rel.vy, l.x, l.y, l.z, q.w, q.i, q.j, q.k,
-        ]
+        [rel.x, 0.0, rel.vx, rel.vy, l.x, l.y, l.z, q.w, q.i, q.j, q.k]
     }
 
     #[inline]
@@ -277,8 +259,7 @@ impl BallModel<11> for Rigid {
     fn max_slip_deceleration(&self, mu: f64, y: &[f64; 11]) -> f64 {
         let imin = self.ib.min();
         let l2 = y[4] * y[4] + y[5] * y[5] + y[6] * y[6];
-        mu * G * (1.0 + self.m * self.r * self.r / imin)
-            + self.r * (l2 / (imin * imin)) * self.anisotropy
+        mu * G * (1.0 + self.m * self.r * self.r / imin) + self.r * (l2 / (imin * imin)) * self.anisotropy
     }
 
     fn normalize(&self, y: &mut [f64; 11]) {
@@ -314,12 +295,8 @@ impl BallModel<11> for Rigid {
         for w in weight.iter_mut().skip(7) {
             *w = wq;
         }
-        Control {
-            rtol,
-            atol,
-            weight,
-            h_max,
-        }
+        // Groups: position, velocity, angular momentum, orientation.
+        Control { rtol, atol, weight, group: [0, 0, 1, 1, 2, 2, 2, 3, 3, 3, 3], h_max }
     }
 
     fn energy(&self, phase: Phase, y: &[f64; 11]) -> f64 {
@@ -331,11 +308,7 @@ impl BallModel<11> for Rigid {
 
     fn contact_momentum(&self, phase: Phase, y: &[f64; 11]) -> Vector3<f64> {
         match phase {
-            Phase::Sliding => Vector3::new(
-                y[4] - self.m * self.r * y[3],
-                y[5] + self.m * self.r * y[2],
-                y[6],
-            ),
+            Phase::Sliding => Vector3::new(y[4] - self.m * self.r * y[3], y[5] + self.m * self.r * y[2], y[6]),
             Phase::Rolling => Vector3::new(y[4], y[5], y[6]),
         }
     }
@@ -357,27 +330,13 @@ pub struct Paper {
 impl Paper {
     /// The paper model for `ball` at core angle `phi` (rad, lane frame).
     pub fn new(ball: &Ball, phi: f64) -> Self {
-        Paper {
-            m: ball.mass,
-            r: ball.radius,
-            i: ball.paper_inertia(),
-            cos_phi: phi.cos(),
-            sin_phi: phi.sin(),
-        }
+        Paper { m: ball.mass, r: ball.radius, i: ball.paper_inertia(), cos_phi: phi.cos(), sin_phi: phi.sin() }
     }
 }
 
 impl BallModel<7> for Paper {
     fn initial_state(&self, rel: &LaneRelease) -> [f64; 7] {
-        [
-            rel.x,
-            0.0,
-            rel.vx,
-            rel.vy,
-            rel.omega.x,
-            rel.omega.y,
-            rel.omega.z,
-        ]
+        [rel.x, 0.0, rel.vx, rel.vy, rel.omega.x, rel.omega.y, rel.omega.z]
     }
 
     #[inline]
@@ -430,9 +389,8 @@ impl BallModel<7> for Paper {
         let mr2 = self.m * self.r * self.r;
         j[(0, 0)] += mr2;
         j[(1, 1)] += mr2;
-        let w = j.cholesky().map_or(Vector3::repeat(f64::NAN), |ch| {
-            ch.solve(&self.contact_momentum(Phase::Sliding, y))
-        });
+        let w =
+            j.cholesky().map_or(Vector3::repeat(f64::NAN), |ch| ch.solve(&self.contact_momentum(Phase::Sliding, y)));
         [y[0], y[1], self.r * w.y, -self.r * w.x, w.x, w.y, w.z]
     }
 
@@ -459,12 +417,8 @@ impl BallModel<7> for Paper {
         for a in atol.iter_mut().skip(4) {
             *a = rtol * 10.0;
         }
-        Control {
-            rtol,
-            atol,
-            weight: [1.0; 7],
-            h_max,
-        }
+        // Groups: position, velocity, angular velocity.
+        Control { rtol, atol, weight: [1.0; 7], group: [0, 0, 1, 1, 2, 2, 2], h_max }
     }
 
     fn energy(&self, _phase: Phase, y: &[f64; 7]) -> f64 {

@@ -40,16 +40,8 @@ pub enum BowlError {
 
 impl BowlError {
     /// Shorthand for [`BowlError::InvalidParameter`].
-    pub fn invalid(
-        name: impl Into<String>,
-        value: impl std::fmt::Display,
-        allowed: impl Into<String>,
-    ) -> Self {
-        BowlError::InvalidParameter {
-            name: name.into(),
-            value: value.to_string(),
-            allowed: allowed.into(),
-        }
+    pub fn invalid(name: impl Into<String>, value: impl std::fmt::Display, allowed: impl Into<String>) -> Self {
+        BowlError::InvalidParameter { name: name.into(), value: value.to_string(), allowed: allowed.into() }
     }
 }
 
@@ -88,10 +80,6 @@ pub fn in_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64> {
     if value.is_finite() && value >= lo && value <= hi {
         Ok(value)
     } else {
-        Err(BowlError::invalid(
-            name,
-            value,
-            format!("must be finite and in [{lo}, {hi}]"),
-        ))
+        Err(BowlError::invalid(name, value, format!("must be finite and in [{lo}, {hi}]")))
     }
 }

@@ -22,6 +22,11 @@ pub struct Control<const N: usize> {
     pub atol: [f64; N],
     /// Weight of each component in the error norm (0 leaves it out).
     pub weight: [f64; N],
+    /// Group of each component (0..4): the relative part of a component's error scale is `rtol`
+    /// times the Euclidean norm of its group (a vector's size, not its component's), so a small
+    /// component of a large vector (v_x of a ball going down the lane) is not held to a tighter
+    /// absolute error than the vector's other components.
+    pub group: [usize; N],
     /// Largest step, same unit as t.
     pub h_max: f64,
 }
@@ -151,11 +156,7 @@ impl<const N: usize> Dopri<N> {
             h,
             facold: 1e-4,
             last_rejected: false,
-            dense: Dense {
-                t0: t,
-                h: 0.0,
-                r: [y, [0.0; N], [0.0; N], [0.0; N], [0.0; N]],
-            },
+            dense: Dense { t0: t, h: 0.0, r: [y, [0.0; N], [0.0; N], [0.0; N], [0.0; N]] },
             n_accepted: 0,
             n_rejected: 0,
             n_eval: 1,
@@ -203,11 +204,7 @@ impl<const N: usize> Dopri<N> {
     fn initial_step<S: System<N>>(&mut self, sys: &S, ctl: &Control<N>) -> f64 {
         let d0 = self.norm(&self.y, ctl);
         let d1 = self.norm(&self.k1, ctl);
-        let h0 = if d0 < 1e-10 || d1 < 1e-10 {
-            1e-6
-        } else {
-            0.01 * d0 / d1
-        };
+        let h0 = if d0 < 1e-10 || d1 < 1e-10 { 1e-6 } else { 0.01 * d0 / d1 };
         let h0 = h0.min(ctl.h_max);
         let mut y1 = self.y;
         for i in 0..N {
@@ -221,11 +218,7 @@ impl<const N: usize> Dopri<N> {
             diff[i] = f1[i] - self.k1[i];
         }
         let d2 = self.norm(&diff, ctl) / h0;
-        let h1 = if d1.max(d2) <= 1e-15 {
-            (h0 * 1e-3).max(1e-6)
-        } else {
-            (0.01 / d1.max(d2)).powf(0.2)
-        };
+        let h1 = if d1.max(d2) <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / d1.max(d2)).powf(0.2) };
         (100.0 * h0).min(h1).min(ctl.h_max)
     }
 
@@ -263,22 +256,29 @@ impl<const N: usize> Dopri<N> {
             }
             sys.rhs(t + C5 * h, &z, &mut k5);
             for i in 0..N {
-                z[i] = y[i]
-                    + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+                z[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
             }
             sys.rhs(t + h, &z, &mut k6);
             let mut y1 = [0.0; N];
             for i in 0..N {
-                y1[i] = y[i]
-                    + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+                y1[i] = y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
             }
             sys.rhs(t + h, &y1, &mut k7);
             self.n_eval += 6;
+            let mut g0 = [0.0f64; 4];
+            let mut g1 = [0.0f64; 4];
+            for i in 0..N {
+                g0[ctl.group[i]] += y[i] * y[i];
+                g1[ctl.group[i]] += y1[i] * y1[i];
+            }
+            let mut gs = [0.0f64; 4];
+            for g in 0..4 {
+                gs[g] = g0[g].max(g1[g]).sqrt();
+            }
             let mut sq = 0.0;
             for i in 0..N {
-                let e = h
-                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-                let sc = ctl.atol[i] + ctl.rtol * y[i].abs().max(y1[i].abs());
+                let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                let sc = ctl.atol[i] + ctl.rtol * gs[ctl.group[i]];
                 let e = ctl.weight[i] * e / sc;
                 sq += e * e;
             }
@@ -313,13 +313,7 @@ impl<const N: usize> Dopri<N> {
                     r[1][i] = ydiff;
                     r[2][i] = bspl;
                     r[3][i] = ydiff - h * k7[i] - bspl;
-                    r[4][i] = h
-                        * (D1 * k1[i]
-                            + D3 * k3[i]
-                            + D4 * k4[i]
-                            + D5 * k5[i]
-                            + D6 * k6[i]
-                            + D7 * k7[i]);
+                    r[4][i] = h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i]);
                 }
                 self.dense = Dense { t0: t, h, r };
                 self.t = t + h;
@@ -338,14 +332,7 @@ impl<const N: usize> Dopri<N> {
 /// Find θ in `[a, b]` with `g(θ) = 0`, given `g(a) > 0 ≥ g(b)`, by the Illinois variant of regula
 /// falsi; stops when the bracket is below `tol` (in θ). Returns the right end of the final bracket,
 /// so the returned point is never before the event.
-pub fn locate_root(
-    mut a: f64,
-    mut ga: f64,
-    mut b: f64,
-    mut gb: f64,
-    tol: f64,
-    g: impl Fn(f64) -> f64,
-) -> f64 {
+pub fn locate_root(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, tol: f64, g: impl Fn(f64) -> f64) -> f64 {
     let mut side = 0i8;
     for _ in 0..100 {
         if b - a <= tol {

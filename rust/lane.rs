@@ -30,11 +30,7 @@ impl Hand {
         match s {
             "right" => Ok(Hand::Right),
             "left" => Ok(Hand::Left),
-            _ => Err(BowlError::invalid(
-                "hand",
-                format!("{s:?}"),
-                "must be \"right\" or \"left\"",
-            )),
+            _ => Err(BowlError::invalid("hand", format!("{s:?}"), "must be \"right\" or \"left\"")),
         }
     }
     /// The name as accepted by [`Hand::parse`].
@@ -60,11 +56,7 @@ pub struct Lane {
 impl Default for Lane {
     /// USBC geometry: 60 ft to the head pin, 39 boards, 41.5 in wide.
     fn default() -> Self {
-        Lane {
-            length: ft(60.0),
-            boards: 39,
-            board_width: inch(41.5) / 39.0,
-        }
+        Lane { length: ft(60.0), boards: 39, board_width: inch(41.5) / 39.0 }
     }
 }
 
@@ -76,20 +68,12 @@ impl Lane {
         if boards == 0 || boards > 1000 {
             return Err(BowlError::invalid("boards", boards, "must be in [1, 1000]"));
         }
-        Ok(Lane {
-            length,
-            boards,
-            board_width,
-        })
+        Ok(Lane { length, boards, board_width })
     }
 
     /// The seed paper's lane: 39 boards of 2.74 cm, 60 ft to the head pin.
     pub fn paper() -> Self {
-        Lane {
-            length: ft(60.0),
-            boards: 39,
-            board_width: 0.0274,
-        }
+        Lane { length: ft(60.0), boards: 39, board_width: 0.0274 }
     }
 
     /// Full width, m.
@@ -118,11 +102,7 @@ impl Lane {
         if board.is_finite() && (0.5..=hi).contains(&board) {
             Ok(board)
         } else {
-            Err(BowlError::invalid(
-                name,
-                board,
-                format!("must be a board on the lane, in [0.5, {hi}]"),
-            ))
+            Err(BowlError::invalid(name, board, format!("must be a board on the lane, in [0.5, {hi}]")))
         }
     }
 }

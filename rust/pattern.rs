@@ -88,10 +88,7 @@ impl OilPattern {
                 return Err(BowlError::invalid(
                     format!("zones[{i}].end_ft"),
                     z.end_ft,
-                    format!(
-                        "must be finite and in (start_ft = {}, {length_ft}]",
-                        z.start_ft
-                    ),
+                    format!("must be finite and in (start_ft = {}, {length_ft}]", z.start_ft),
                 ));
             }
             check_mu(&format!("zones[{i}].mu"), z.mu)?;
@@ -112,10 +109,7 @@ impl OilPattern {
                 }
             }
         }
-        let mut bx: Vec<f64> = zones
-            .iter()
-            .flat_map(|z| [(z.first_board - 1) as f64, z.last_board as f64])
-            .collect();
+        let mut bx: Vec<f64> = zones.iter().flat_map(|z| [(z.first_board - 1) as f64, z.last_board as f64]).collect();
         let mut fy: Vec<f64> = zones.iter().flat_map(|z| [z.start_ft, z.end_ft]).collect();
         sort_dedup(&mut bx);
         sort_dedup(&mut fy);
@@ -124,29 +118,14 @@ impl OilPattern {
         let nfy = fy.len() + 1;
         let mut cells = vec![dry_mu; nbx * nfy];
         for (iy, row) in cells.chunks_mut(nbx).enumerate() {
-            let f_lo = if iy == 0 {
-                f64::NEG_INFINITY
-            } else {
-                fy[iy - 1]
-            };
-            let f_hi = if iy == fy.len() {
-                f64::INFINITY
-            } else {
-                fy[iy]
-            };
+            let f_lo = if iy == 0 { f64::NEG_INFINITY } else { fy[iy - 1] };
+            let f_hi = if iy == fy.len() { f64::INFINITY } else { fy[iy] };
             for (ix, c) in row.iter_mut().enumerate() {
                 let b_lo = if ix == 0 { 0.0 } else { bx[ix - 1] };
-                let b_hi = if ix == bx.len() {
-                    lane.boards as f64
-                } else {
-                    bx[ix]
-                };
+                let b_hi = if ix == bx.len() { lane.boards as f64 } else { bx[ix] };
                 let (bm, fm) = (0.5 * (b_lo + b_hi), mid(f_lo, f_hi));
                 if let Some(z) = zones.iter().find(|z| {
-                    bm > (z.first_board - 1) as f64
-                        && bm < z.last_board as f64
-                        && fm > z.start_ft
-                        && fm < z.end_ft
+                    bm > (z.first_board - 1) as f64 && bm < z.last_board as f64 && fm > z.start_ft && fm < z.end_ft
                 }) {
                     *c = z.mu;
                 }
@@ -179,11 +158,7 @@ impl OilPattern {
     ) -> Result<Self> {
         check_mu("dry_mu", dry_mu)?;
         if !(foot_step.is_finite() && foot_step > 0.0) {
-            return Err(BowlError::invalid(
-                "foot_step",
-                foot_step,
-                "must be finite and > 0",
-            ));
+            return Err(BowlError::invalid("foot_step", foot_step, "must be finite and > 0"));
         }
         let length_ft = lane.length / M_PER_FT;
         if rows == 0 || cols != lane.boards as usize || mu.len() != rows * cols {
@@ -235,9 +210,7 @@ impl OilPattern {
         loop {
             let nc = self.ncols();
             let nr = self.foot_edges.len() + 1;
-            if let Some(k) = (1..nc)
-                .find(|&k| (0..nr).all(|r| self.cells[r * nc + k - 1] == self.cells[r * nc + k]))
-            {
+            if let Some(k) = (1..nc).find(|&k| (0..nr).all(|r| self.cells[r * nc + k - 1] == self.cells[r * nc + k])) {
                 self.cells = (0..nr)
                     .flat_map(|r| (0..nc).filter(move |&c| c != k).map(move |c| (r, c)))
                     .map(|(r, c)| self.cells[r * nc + c])
@@ -245,8 +218,7 @@ impl OilPattern {
                 self.board_edges.remove(k - 1);
                 continue;
             }
-            if let Some(k) = (1..nr)
-                .find(|&k| (0..nc).all(|c| self.cells[(k - 1) * nc + c] == self.cells[k * nc + c]))
+            if let Some(k) = (1..nr).find(|&k| (0..nc).all(|c| self.cells[(k - 1) * nc + c] == self.cells[k * nc + c]))
             {
                 self.cells.drain(k * nc..(k + 1) * nc);
                 self.foot_edges.remove(k - 1);
@@ -274,20 +246,12 @@ impl OilPattern {
             return Err(BowlError::invalid(
                 "lane.boards",
                 lane.boards,
-                format!(
-                    "pattern {:?} was written for {} boards",
-                    self.name, self.boards
-                ),
+                format!("pattern {:?} was written for {} boards", self.name, self.boards),
             ));
         }
         let hw = lane.half_width();
         // Board b from the right spans x in [hw − b·bw, hw − (b−1)·bw]: ascending x = descending boards.
-        let x_edges: Vec<f64> = self
-            .board_edges
-            .iter()
-            .rev()
-            .map(|&b| hw - b * lane.board_width)
-            .collect();
+        let x_edges: Vec<f64> = self.board_edges.iter().rev().map(|&b| hw - b * lane.board_width).collect();
         let y_edges: Vec<f64> = self.foot_edges.iter().map(|&f| f * M_PER_FT).collect();
         let nc = self.ncols();
         let nr = self.foot_edges.len() + 1;
@@ -297,11 +261,7 @@ impl OilPattern {
                 cells.push(self.cells[r * nc + c]);
             }
         }
-        Ok(FrictionMap {
-            x_edges,
-            y_edges,
-            cells,
-        })
+        Ok(FrictionMap { x_edges, y_edges, cells })
     }
 }
 
@@ -350,11 +310,7 @@ pub struct Cell {
 impl FrictionMap {
     /// Uniform friction everywhere.
     pub fn uniform(mu: f64) -> Self {
-        FrictionMap {
-            x_edges: vec![],
-            y_edges: vec![],
-            cells: vec![mu],
-        }
+        FrictionMap { x_edges: vec![], y_edges: vec![], cells: vec![mu] }
     }
 
     /// The cell with indices `(ix, iy)`.
@@ -364,26 +320,10 @@ impl FrictionMap {
         Cell {
             ix,
             iy,
-            x_lo: if ix == 0 {
-                f64::NEG_INFINITY
-            } else {
-                self.x_edges[ix - 1]
-            },
-            x_hi: if ix == nx {
-                f64::INFINITY
-            } else {
-                self.x_edges[ix]
-            },
-            y_lo: if iy == 0 {
-                f64::NEG_INFINITY
-            } else {
-                self.y_edges[iy - 1]
-            },
-            y_hi: if iy == ny {
-                f64::INFINITY
-            } else {
-                self.y_edges[iy]
-            },
+            x_lo: if ix == 0 { f64::NEG_INFINITY } else { self.x_edges[ix - 1] },
+            x_hi: if ix == nx { f64::INFINITY } else { self.x_edges[ix] },
+            y_lo: if iy == 0 { f64::NEG_INFINITY } else { self.y_edges[iy - 1] },
+            y_hi: if iy == ny { f64::INFINITY } else { self.y_edges[iy] },
             mu: self.cells[iy * (nx + 1) + ix],
         }
     }
@@ -391,16 +331,10 @@ impl FrictionMap {
     /// The cell containing `(x, y)`; a point on an edge belongs to the cell above/right of it,
     /// unless `vx`/`vy` say the ball is moving the other way across that edge.
     pub fn locate(&self, x: f64, y: f64, vx: f64, vy: f64) -> Cell {
-        let ix = if vx < 0.0 {
-            self.x_edges.partition_point(|&e| e < x)
-        } else {
-            self.x_edges.partition_point(|&e| e <= x)
-        };
-        let iy = if vy < 0.0 {
-            self.y_edges.partition_point(|&e| e < y)
-        } else {
-            self.y_edges.partition_point(|&e| e <= y)
-        };
+        let ix =
+            if vx < 0.0 { self.x_edges.partition_point(|&e| e < x) } else { self.x_edges.partition_point(|&e| e <= x) };
+        let iy =
+            if vy < 0.0 { self.y_edges.partition_point(|&e| e < y) } else { self.y_edges.partition_point(|&e| e <= y) };
         self.cell(ix, iy)
     }
 

@@ -45,16 +45,9 @@ impl IsotropicShot {
     /// Advance `s` by `dt` on friction `mu` (sliding while slip remains, then rolling straight).
     pub fn advance(&self, s: FreeState, mu: f64, dt: f64) -> FreeState {
         let rate = mu * G * self.slip_factor();
-        let ts = if s.slip > 0.0 {
-            (s.slip / rate).min(dt)
-        } else {
-            0.0
-        };
+        let ts = if s.slip > 0.0 { (s.slip / rate).min(dt) } else { 0.0 };
         let a = [-mu * G * s.dir[0], -mu * G * s.dir[1]];
-        let p = [
-            s.p[0] + s.v[0] * ts + 0.5 * a[0] * ts * ts,
-            s.p[1] + s.v[1] * ts + 0.5 * a[1] * ts * ts,
-        ];
+        let p = [s.p[0] + s.v[0] * ts + 0.5 * a[0] * ts * ts, s.p[1] + s.v[1] * ts + 0.5 * a[1] * ts * ts];
         let v = [s.v[0] + a[0] * ts, s.v[1] + a[1] * ts];
         let tr = dt - ts;
         FreeState {
@@ -164,24 +157,11 @@ impl IsotropicShot {
         half_width: f64,
     ) -> ExactEnd {
         let un = u0[0].hypot(u0[1]);
-        let dir = if un > 0.0 {
-            [u0[0] / un, u0[1] / un]
-        } else {
-            [0.0, 0.0]
-        };
-        let mut s = FreeState {
-            t: 0.0,
-            p: p0,
-            v: v0,
-            slip: un,
-            dir,
-        };
+        let dir = if un > 0.0 { [u0[0] / un, u0[1] / un] } else { [0.0, 0.0] };
+        let mut s = FreeState { t: 0.0, p: p0, v: v0, slip: un, dir };
         let mut t_roll = if un > 0.0 { f64::NAN } else { 0.0 };
         let mu_at = |x: f64, y: f64| {
-            rects
-                .iter()
-                .find(|r| x > r.x[0] && x < r.x[1] && y > r.y[0] && y < r.y[1])
-                .map_or(dry_mu, |r| r.mu)
+            rects.iter().find(|r| x > r.x[0] && x < r.x[1] && y > r.y[0] && y < r.y[1]).map_or(dry_mu, |r| r.mu)
         };
         let mut xs: Vec<f64> = rects.iter().flat_map(|r| r.x).collect();
         xs.extend([-half_width, half_width]);
@@ -191,16 +171,8 @@ impl IsotropicShot {
             let ahead = 1e-9;
             let mu = mu_at(s.p[0] + s.v[0] * ahead, s.p[1] + s.v[1] * ahead);
             let sliding = s.slip > 0.0;
-            let a = if sliding {
-                [-mu * G * s.dir[0], -mu * G * s.dir[1]]
-            } else {
-                [0.0, 0.0]
-            };
-            let mut dt = if sliding {
-                s.slip / (mu * G * self.slip_factor())
-            } else {
-                f64::INFINITY
-            };
+            let a = if sliding { [-mu * G * s.dir[0], -mu * G * s.dir[1]] } else { [0.0, 0.0] };
+            let mut dt = if sliding { s.slip / (mu * G * self.slip_factor()) } else { f64::INFINITY };
             for &e in &xs {
                 dt = dt.min(first_crossing(a[0], s.v[0], s.p[0] - e));
             }
@@ -219,24 +191,12 @@ impl IsotropicShot {
                 }
             }
             if s.p[1] >= y_end * (1.0 - 1e-15) {
-                return ExactEnd {
-                    state: s,
-                    t_roll,
-                    gutter: false,
-                };
+                return ExactEnd { state: s, t_roll, gutter: false };
             }
             if s.p[0].abs() >= half_width * (1.0 - 1e-15) {
-                return ExactEnd {
-                    state: s,
-                    t_roll,
-                    gutter: true,
-                };
+                return ExactEnd { state: s, t_roll, gutter: true };
             }
         }
-        ExactEnd {
-            state: s,
-            t_roll,
-            gutter: false,
-        }
+        ExactEnd { state: s, t_roll, gutter: false }
     }
 }

@@ -51,25 +51,14 @@ impl Release {
     ) -> Result<Self> {
         finite("board", board)?;
         if !(angle_deg.is_finite() && angle_deg.abs() < 90.0) {
-            return Err(BowlError::invalid(
-                "angle_deg",
-                angle_deg,
-                "must be finite and in (-90, 90)",
-            ));
+            return Err(BowlError::invalid("angle_deg", angle_deg, "must be finite and in (-90, 90)"));
         }
         positive("speed", speed)?;
         for (i, w) in omega.iter().enumerate() {
             finite(&format!("omega[{i}]"), *w)?;
         }
         finite("core_angle_deg", core_angle_deg)?;
-        Ok(Release {
-            board,
-            angle_deg,
-            speed,
-            omega: Vector3::from(omega),
-            hand,
-            core_angle_deg,
-        })
+        Ok(Release { board, angle_deg, speed, omega: Vector3::from(omega), hand, core_angle_deg })
     }
 
     /// A release in bowler units: speed (mph), rev rate (rpm), axis rotation and tilt (degrees)
@@ -95,28 +84,13 @@ impl Release {
             ));
         }
         if !(axis_tilt_deg.is_finite() && axis_tilt_deg.abs() <= 90.0) {
-            return Err(BowlError::invalid(
-                "axis_tilt_deg",
-                axis_tilt_deg,
-                "must be finite and in [-90, 90]",
-            ));
+            return Err(BowlError::invalid("axis_tilt_deg", axis_tilt_deg, "must be finite and in [-90, 90]"));
         }
         if !(angle_deg.is_finite() && angle_deg.abs() < 90.0) {
-            return Err(BowlError::invalid(
-                "angle_deg",
-                angle_deg,
-                "must be finite and in (-90, 90)",
-            ));
+            return Err(BowlError::invalid("angle_deg", angle_deg, "must be finite and in (-90, 90)"));
         }
         let omega = spin_vector(angle_deg, rev_rate_rpm, axis_rotation_deg, axis_tilt_deg);
-        Release::new(
-            board,
-            angle_deg,
-            speed_mph * MPS_PER_MPH,
-            omega.into(),
-            hand,
-            core_angle_deg,
-        )
+        Release::new(board, angle_deg, speed_mph * MPS_PER_MPH, omega.into(), hand, core_angle_deg)
     }
 
     /// This release in bowler terms (speed in mph, rev rate, axis rotation and tilt relative to the
@@ -127,10 +101,7 @@ impl Release {
         let (f, back) = roll_axes(self.angle_deg);
         let (rot, tilt) = if n > 0.0 {
             let h = Vector3::new(w.x, w.y, 0.0);
-            (
-                h.dot(&back).atan2(h.dot(&f)).to_degrees(),
-                (w.z / n).clamp(-1.0, 1.0).asin().to_degrees(),
-            )
+            (h.dot(&back).atan2(h.dot(&f)).to_degrees(), (w.z / n).clamp(-1.0, 1.0).asin().to_degrees())
         } else {
             (0.0, 0.0)
         };
@@ -195,12 +166,7 @@ fn roll_axes(angle_deg: f64) -> (Vector3<f64>, Vector3<f64>) {
 
 /// Hand-frame spin vector (rad/s) for a rev rate (rpm), axis rotation and tilt (degrees) relative to
 /// a launch at `angle_deg`.
-pub fn spin_vector(
-    angle_deg: f64,
-    rev_rate_rpm: f64,
-    axis_rotation_deg: f64,
-    axis_tilt_deg: f64,
-) -> Vector3<f64> {
+pub fn spin_vector(angle_deg: f64, rev_rate_rpm: f64, axis_rotation_deg: f64, axis_tilt_deg: f64) -> Vector3<f64> {
     let (f, back) = roll_axes(angle_deg);
     let (rot, tilt) = (axis_rotation_deg.to_radians(), axis_tilt_deg.to_radians());
     let axis = tilt.cos() * (rot.cos() * f + rot.sin() * back) + tilt.sin() * Vector3::z();

@@ -25,11 +25,7 @@ impl ModelKind {
         match s {
             "rigid" => Ok(ModelKind::Rigid),
             "paper" => Ok(ModelKind::Paper),
-            _ => Err(BowlError::invalid(
-                "model",
-                format!("{s:?}"),
-                "must be \"rigid\" or \"paper\"",
-            )),
+            _ => Err(BowlError::invalid("model", format!("{s:?}"), "must be \"rigid\" or \"paper\"")),
         }
     }
 }
@@ -77,30 +73,15 @@ impl ShotOptions {
     /// Validate the settings.
     pub fn check(&self) -> Result<()> {
         if !(self.rtol.is_finite() && self.rtol >= 1e-14 && self.rtol <= 1e-2) {
-            return Err(BowlError::invalid(
-                "rtol",
-                self.rtol,
-                "must be finite and in [1e-14, 1e-2]",
-            ));
+            return Err(BowlError::invalid("rtol", self.rtol, "must be finite and in [1e-14, 1e-2]"));
         }
         if !(self.h_max.is_finite() && self.h_max > 0.0) {
-            return Err(BowlError::invalid(
-                "h_max",
-                self.h_max,
-                "must be finite and > 0",
-            ));
+            return Err(BowlError::invalid("h_max", self.h_max, "must be finite and > 0"));
         }
         if self.max_steps == 0 {
-            return Err(BowlError::invalid(
-                "max_steps",
-                self.max_steps,
-                "must be >= 1",
-            ));
+            return Err(BowlError::invalid("max_steps", self.max_steps, "must be >= 1"));
         }
-        if !(self.stick_slip_band.is_finite()
-            && self.stick_slip_band > 0.0
-            && self.stick_slip_band <= 1.0)
-        {
+        if !(self.stick_slip_band.is_finite() && self.stick_slip_band > 0.0 && self.stick_slip_band <= 1.0) {
             return Err(BowlError::invalid(
                 "stick_slip_band",
                 self.stick_slip_band,
@@ -109,11 +90,7 @@ impl ShotOptions {
         }
         if let Some(dt) = self.sample_dt {
             if !(dt.is_finite() && dt >= 1e-5) {
-                return Err(BowlError::invalid(
-                    "sample_dt",
-                    dt,
-                    "must be finite and >= 1e-5 s",
-                ));
+                return Err(BowlError::invalid("sample_dt", dt, "must be finite and >= 1e-5 s"));
             }
         }
         Ok(())
@@ -222,13 +199,7 @@ pub struct Shot {
 ///
 /// Returns `Err` only for invalid input (a board off the lane, a pattern written for another lane,
 /// bad options); a shot that cannot be integrated comes back with outcome `Error` and its reason.
-pub fn simulate(
-    ball: &Ball,
-    pattern: &OilPattern,
-    release: &Release,
-    lane: &Lane,
-    opts: &ShotOptions,
-) -> Result<Shot> {
+pub fn simulate(ball: &Ball, pattern: &OilPattern, release: &Release, lane: &Lane, opts: &ShotOptions) -> Result<Shot> {
     opts.check()?;
     let map = pattern.friction_map(lane)?;
     let rel = release.lane_initial(lane)?;
@@ -349,11 +320,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
     fn segment(&self) -> Segment<'a, M> {
         Segment {
             model: self.model,
-            contact: Contact {
-                mu: self.cell.mu,
-                hint: self.hint,
-                band: self.band,
-            },
+            contact: Contact { mu: self.cell.mu, hint: self.hint, band: self.band },
             phase: self.phase,
         }
     }
@@ -452,15 +419,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
         let eps = 1e-7;
         for _ in 0..8 {
             let mut dy = [0.0; N];
-            self.model.sliding_rhs(
-                &Contact {
-                    mu: self.cell.mu,
-                    hint: dir,
-                    band: 0.0,
-                },
-                y,
-                &mut dy,
-            );
+            self.model.sliding_rhs(&Contact { mu: self.cell.mu, hint: dir, band: 0.0 }, y, &mut dy);
             let mut z = *y;
             for i in 0..N {
                 z[i] += eps * dy[i];
@@ -548,11 +507,7 @@ impl<'a, const N: usize, M: BallModel<N>> Driver<'a, N, M> {
             s.entry_speed = norm2(v);
             s.entry_rev_rate_rpm = w.norm() / RADPS_PER_RPM;
         }
-        let needs_final = self
-            .shot
-            .samples
-            .as_ref()
-            .is_some_and(|smp| smp.t.last().is_none_or(|&tl| tl < t));
+        let needs_final = self.shot.samples.as_ref().is_some_and(|smp| smp.t.last().is_none_or(|&tl| tl < t));
         if needs_final {
             self.record(t, y);
         }
@@ -580,11 +535,7 @@ fn nan_shot(sample: bool) -> Shot {
         n_rejected: 0,
         n_eval: 0,
         n_events: 0,
-        samples: if sample {
-            Some(Samples::default())
-        } else {
-            None
-        },
+        samples: if sample { Some(Samples::default()) } else { None },
     }
 }
 
@@ -610,11 +561,7 @@ fn run<const N: usize, M: BallModel<N>>(
         arrows_y: ft(15.0),
         phase: Phase::Sliding,
         cell,
-        hint: if un > 0.0 {
-            [u0[0] / un, u0[1] / un]
-        } else {
-            [0.0, 1.0]
-        },
+        hint: if un > 0.0 { [u0[0] / un, u0[1] / un] } else { [0.0, 1.0] },
         shot: nan_shot(opts.sample_dt.is_some()),
         next_sample: 0.0,
         slip_snap: slip_snap(opts.rtol),
@@ -679,10 +626,8 @@ fn run<const N: usize, M: BallModel<N>>(
             }
         }
         if let Err(f) = stepper.step(&seg, &ctl) {
-            d.shot.reason = format!(
-                "integration failed ({f:?}) at t = {t0:.4} s, {:.2} ft down the lane",
-                ystart[1] / ft(1.0)
-            );
+            d.shot.reason =
+                format!("integration failed ({f:?}) at t = {t0:.4} s, {:.2} ft down the lane", ystart[1] / ft(1.0));
             d.finish(Outcome::Error, t0, &ystart, &stepper);
             return d.shot;
         }
@@ -709,45 +654,28 @@ fn run<const N: usize, M: BallModel<N>>(
             let gb = pos_value(e, 0.0, y_end);
             if gb <= 0.0 {
                 let ga = pos_value(e, 0.0, ystart[1]).max(f64::MIN_POSITIVE);
-                let root = locate_root(0.0, ga, 1.0, gb, theta_tol, |t| {
-                    pos_value(e, 0.0, dense.component(1, t))
-                });
+                let root = locate_root(0.0, ga, 1.0, gb, theta_tol, |t| pos_value(e, 0.0, dense.component(1, t)));
                 if best.is_none_or(|(r, _)| root < r) {
                     best = Some((root, e));
                 }
             }
         }
-        let x_stops = [
-            Stop::GutterRight,
-            Stop::GutterLeft,
-            Stop::CellXLo,
-            Stop::CellXHi,
-        ];
+        let x_stops = [Stop::GutterRight, Stop::GutterLeft, Stop::CellXLo, Stop::CellXHi];
         let mut x_prev = ystart[0];
         for k in 1..=POSITION_SAMPLES {
             let th = k as f64 / POSITION_SAMPLES as f64;
             if best.is_some_and(|(r, _)| r < th - 1.0 / POSITION_SAMPLES as f64) {
                 break;
             }
-            let x = if k == POSITION_SAMPLES {
-                stepper.y[0]
-            } else {
-                dense.component(0, th)
-            };
+            let x = if k == POSITION_SAMPLES { stepper.y[0] } else { dense.component(0, th) };
             for e in x_stops {
                 let gb = pos_value(e, x, 0.0);
                 if gb <= 0.0 {
                     let ga = pos_value(e, x_prev, 0.0);
-                    let ga = if k == 1 {
-                        ga.max(f64::MIN_POSITIVE)
-                    } else {
-                        ga
-                    };
+                    let ga = if k == 1 { ga.max(f64::MIN_POSITIVE) } else { ga };
                     if ga > 0.0 {
                         let a = (k - 1) as f64 / POSITION_SAMPLES as f64;
-                        let root = locate_root(a, ga, th, gb, theta_tol, |t| {
-                            pos_value(e, dense.component(0, t), 0.0)
-                        });
+                        let root = locate_root(a, ga, th, gb, theta_tol, |t| pos_value(e, dense.component(0, t), 0.0));
                         if best.is_none_or(|(r, _)| root < r) {
                             best = Some((root, e));
                         }
@@ -771,11 +699,7 @@ fn run<const N: usize, M: BallModel<N>>(
         }
         let mut slip_zero_found = false;
         for e in kin.into_iter().flatten() {
-            let points: &[f64] = if e == Stop::FrictionLimit {
-                &[0.5, 1.0]
-            } else {
-                &[1.0]
-            };
+            let points: &[f64] = if e == Stop::FrictionLimit { &[0.5, 1.0] } else { &[1.0] };
             let mut a = 0.0;
             let mut ga = match (e, d.margin_start) {
                 (Stop::FrictionLimit, Some(m)) => m,
@@ -791,9 +715,7 @@ fn run<const N: usize, M: BallModel<N>>(
                     d.margin_end = Some(gb);
                 }
                 if gb <= 0.0 && ga > 0.0 {
-                    let root = locate_root(a, ga, b, gb, theta_tol, |x| {
-                        d.stop_value(e, &dense.state(x))
-                    });
+                    let root = locate_root(a, ga, b, gb, theta_tol, |x| d.stop_value(e, &dense.state(x)));
                     let accept = e != Stop::SlipZero || {
                         let speed = |th: f64| {
                             let u = d.slip(&dense.state(th));
@@ -804,9 +726,7 @@ fn run<const N: usize, M: BallModel<N>>(
                     };
                     slip_zero_found |= accept && e == Stop::SlipZero;
                     // The exact zero wins over the slip-small threshold found in the same step.
-                    let earlier = best.is_none_or(|(r, be)| {
-                        root < r || (be == Stop::SlipSmall && e == Stop::SlipZero)
-                    });
+                    let earlier = best.is_none_or(|(r, be)| root < r || (be == Stop::SlipSmall && e == Stop::SlipZero));
                     if accept && earlier && !(e == Stop::SlipSmall && slip_zero_found) {
                         best = Some((root, e));
                     }
@@ -832,9 +752,7 @@ fn run<const N: usize, M: BallModel<N>>(
             let gb = d.arrows_y - dense.component(1, theta_stop);
             if gb <= 0.0 {
                 let ga = (d.arrows_y - ystart[1]).max(f64::MIN_POSITIVE);
-                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| {
-                    d.arrows_y - dense.component(1, x)
-                });
+                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| d.arrows_y - dense.component(1, x));
                 d.shot.arrows_board = lane.x_to_board(dense.component(0, root), hand);
             }
         }
@@ -843,9 +761,7 @@ fn run<const N: usize, M: BallModel<N>>(
             let gb = s * dense.component(2, theta_stop);
             if gb <= 0.0 {
                 let ga = (s * ystart[2]).max(f64::MIN_POSITIVE);
-                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| {
-                    s * dense.component(2, x)
-                });
+                let root = locate_root(0.0, ga, theta_stop, gb, theta_tol, |x| s * dense.component(2, x));
                 d.shot.breakpoint_board = lane.x_to_board(dense.component(0, root), hand);
                 d.shot.breakpoint_distance = dense.component(1, root);
             }
@@ -876,18 +792,13 @@ fn run<const N: usize, M: BallModel<N>>(
                 let landed = capped_at_zero && un <= 2.0 * d.landing;
                 if un > d.slip_snap && !landed {
                     d.armed = true;
-                } else if landed
-                    || d.armed
-                    || d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0
-                {
+                } else if landed || d.armed || d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0 {
                     // The step ended where the slip vanished (the predicted zero), or a slide that
                     // began at zero slip (stick-slip) never grew past the threshold and can roll again.
                     let (te, ye) = (stepper.t, stepper.y);
                     d.shot.n_events += 1;
                     // The slip left would vanish at its present rate: that is when the ball rolls.
-                    let t_zero = te
-                        + d.time_to_zero_slip(&ye, stepper.derivative())
-                            .min(stepper.h);
+                    let t_zero = te + d.time_to_zero_slip(&ye, stepper.derivative()).min(stepper.h);
                     let yr = d.try_roll_at(&ye, t_zero);
                     d.margin_end = None;
                     stepper.restart(&d.segment(), te, yr);

@@ -9,24 +9,12 @@ fn check_against_closed_form(zones: &[Zone], dry: f64, rel: &Release, label: &st
     let ball = isotropic_ball();
     let pat = OilPattern::from_zones(label, zones, dry, &lane).unwrap();
     let ex = exact(&ball, zones, dry, rel, &lane);
-    assert!(
-        !ex.gutter,
-        "{label}: the reference shot must reach the pins"
-    );
+    assert!(!ex.gutter, "{label}: the reference shot must reach the pins");
     for model in [ModelKind::Rigid, ModelKind::Paper] {
         let shot = simulate(&ball, &pat, rel, &lane, &opts(model, 1e-9, None)).unwrap();
-        assert_eq!(
-            shot.outcome,
-            Outcome::Pins,
-            "{label} {model:?}: {}",
-            shot.reason
-        );
+        assert_eq!(shot.outcome, Outcome::Pins, "{label} {model:?}: {}", shot.reason);
         let x = shot.end_position[0];
-        assert!(
-            (x - ex.state.p[0]).abs() < 1e-6,
-            "{label} {model:?}: entry x {x} vs closed form {}",
-            ex.state.p[0]
-        );
+        assert!((x - ex.state.p[0]).abs() < 1e-6, "{label} {model:?}: entry x {x} vs closed form {}", ex.state.p[0]);
         assert!(
             (shot.t_end - ex.state.t).abs() < 1e-6,
             "{label} {model:?}: t at pins {} vs {}",
@@ -52,56 +40,28 @@ fn isotropic_uniform_friction_matches_closed_form_roll_time() {
     let zones = [zone(1, 39, 0.0, 60.0, 0.2)];
     let li = rel.lane_initial(&lane).unwrap();
     let u0 = (li.vx - ball.radius * li.omega.y).hypot(li.vy + ball.radius * li.omega.x);
-    let t_roll = bowlcore::reference::IsotropicShot {
-        r: ball.radius,
-        k: ball.rg,
-    }
-    .t_roll_uniform(u0, 0.2);
+    let t_roll = bowlcore::reference::IsotropicShot { r: ball.radius, k: ball.rg }.t_roll_uniform(u0, 0.2);
     let pat = OilPattern::from_zones("uniform", &zones, 0.2, &lane).unwrap();
-    let shot = simulate(
-        &ball,
-        &pat,
-        &rel,
-        &lane,
-        &opts(ModelKind::Rigid, 1e-9, None),
-    )
-    .unwrap();
-    assert!(
-        (shot.t_roll - t_roll).abs() < 1e-6,
-        "t_roll {} vs {}",
-        shot.t_roll,
-        t_roll
-    );
+    let shot = simulate(&ball, &pat, &rel, &lane, &opts(ModelKind::Rigid, 1e-9, None)).unwrap();
+    assert!((shot.t_roll - t_roll).abs() < 1e-6, "t_roll {} vs {}", shot.t_roll, t_roll);
     check_against_closed_form(&zones, 0.2, &rel, "uniform");
 }
 
 #[test]
 fn isotropic_flat_pattern_matches_closed_form() {
-    check_against_closed_form(
-        &[zone(1, 39, 0.0, 40.0, 0.04)],
-        0.2,
-        &Release::paper(11.5, 1.8),
-        "flat",
-    );
+    check_against_closed_form(&[zone(1, 39, 0.0, 40.0, 0.04)], 0.2, &Release::paper(11.5, 1.8), "flat");
 }
 
 #[test]
 fn isotropic_one_board_strip_crossed_matches_closed_form() {
     // A dry strip one board wide along the whole lane that the ball crosses on its way out and back.
-    let zones = [
-        zone(1, 7, 0.0, 40.0, 0.04),
-        zone(8, 8, 0.0, 60.0, 0.25),
-        zone(9, 39, 0.0, 40.0, 0.04),
-    ];
+    let zones = [zone(1, 7, 0.0, 40.0, 0.04), zone(8, 8, 0.0, 60.0, 0.25), zone(9, 39, 0.0, 40.0, 0.04)];
     let rel = Release::paper(11.5, 1.8);
     let lane = Lane::default();
     let ex = exact(&isotropic_ball(), &zones, 0.2, &rel, &lane);
     // The strip really is crossed: the ball goes out past board 8 and back.
     let li = rel.lane_initial(&lane).unwrap();
-    assert!(
-        li.x < lane.board_to_x(8.0, Hand::Right)
-            && ex.state.p[0] < lane.board_to_x(8.0, Hand::Right)
-    );
+    assert!(li.x < lane.board_to_x(8.0, Hand::Right) && ex.state.p[0] < lane.board_to_x(8.0, Hand::Right));
     check_against_closed_form(&zones, 0.2, &rel, "strip");
 }
 
@@ -109,11 +69,7 @@ fn isotropic_one_board_strip_crossed_matches_closed_form() {
 fn isotropic_zone_entered_and_left_within_one_step_matches_closed_form() {
     // A 1 ft long patch of high friction in the ball's path: ~0.04 s of travel, far shorter than
     // the steps the integrator takes on this exactly integrable motion.
-    let zones = [
-        zone(1, 39, 0.0, 20.0, 0.04),
-        zone(1, 39, 20.0, 21.0, 0.3),
-        zone(1, 39, 21.0, 40.0, 0.04),
-    ];
+    let zones = [zone(1, 39, 0.0, 20.0, 0.04), zone(1, 39, 20.0, 21.0, 0.3), zone(1, 39, 21.0, 40.0, 0.04)];
     check_against_closed_form(&zones, 0.2, &Release::paper(11.5, 1.8), "patch");
     // And a small box the ball passes through diagonally.
     let zones = [
@@ -127,27 +83,12 @@ fn isotropic_zone_entered_and_left_within_one_step_matches_closed_form() {
 
 #[test]
 fn isotropic_short_preset_like_pattern_matches_closed_form_over_many_lines() {
-    let zones = [
-        zone(8, 32, 0.0, 35.0, 0.04),
-        zone(3, 7, 0.0, 35.0, 0.10),
-        zone(33, 37, 0.0, 35.0, 0.10),
-    ];
-    for (board, angle) in [
-        (11.5, 1.8),
-        (5.0, 0.5),
-        (15.0, 3.0),
-        (20.0, 2.0),
-        (10.0, 3.2),
-    ] {
+    let zones = [zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)];
+    for (board, angle) in [(11.5, 1.8), (5.0, 0.5), (15.0, 3.0), (20.0, 2.0), (10.0, 3.2)] {
         let rel = Release::paper(board, angle);
         let ex = exact(&isotropic_ball(), &zones, 0.2, &rel, &Lane::default());
         if !ex.gutter {
-            check_against_closed_form(
-                &zones,
-                0.2,
-                &rel,
-                &format!("short board {board} angle {angle}"),
-            );
+            check_against_closed_form(&zones, 0.2, &rel, &format!("short board {board} angle {angle}"));
         }
     }
 }
@@ -164,65 +105,32 @@ fn rigid_contact_momentum_is_conserved_and_energy_never_increases() {
         let zones: Vec<Zone> = if name == "flat" {
             vec![zone(1, 39, 0.0, 40.0, 0.04)]
         } else {
-            vec![
-                zone(8, 32, 0.0, 35.0, 0.04),
-                zone(3, 7, 0.0, 35.0, 0.10),
-                zone(33, 37, 0.0, 35.0, 0.10),
-            ]
+            vec![zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)]
         };
         let pat = OilPattern::from_zones(name, &zones, 0.2, &lane).unwrap();
-        let rel =
-            Release::from_bowler(10.0, 2.0, 17.0, 400.0, 50.0, 15.0, Hand::Right, 0.0).unwrap();
-        let shot = simulate(
-            &ball,
-            &pat,
-            &rel,
-            &lane,
-            &opts(ModelKind::Rigid, 1e-10, Some(0.002)),
-        )
-        .unwrap();
+        let rel = Release::from_bowler(10.0, 2.0, 17.0, 400.0, 50.0, 15.0, Hand::Right, 0.0).unwrap();
+        let shot = simulate(&ball, &pat, &rel, &lane, &opts(ModelKind::Rigid, 1e-10, Some(0.002))).unwrap();
         assert_eq!(shot.outcome, Outcome::Pins, "{}", shot.reason);
         let s = samples(&shot);
-        assert!(
-            s.phase.contains(&1),
-            "{name}: the ball should roll before the pins"
-        );
+        assert!(s.phase.contains(&1), "{name}: the ball should roll before the pins");
         let m0 = s.contact_momentum[0];
         let norm0 = (m0[0] * m0[0] + m0[1] * m0[1] + m0[2] * m0[2]).sqrt();
         for m in &s.contact_momentum {
-            let d =
-                ((m[0] - m0[0]).powi(2) + (m[1] - m0[1]).powi(2) + (m[2] - m0[2]).powi(2)).sqrt();
-            assert!(
-                d <= 1e-8 * norm0,
-                "{name}: M drifted by {:e} relative",
-                d / norm0
-            );
+            let d = ((m[0] - m0[0]).powi(2) + (m[1] - m0[1]).powi(2) + (m[2] - m0[2]).powi(2)).sqrt();
+            assert!(d <= 1e-8 * norm0, "{name}: M drifted by {:e} relative", d / norm0);
         }
         let e0 = s.energy[0];
         for (k, w) in s.energy.windows(2).enumerate() {
-            assert!(
-                w[1] <= w[0] + 1e-9 * e0,
-                "{name}: energy rose from {} to {} at t = {}",
-                w[0],
-                w[1],
-                s.t[k + 1]
-            );
+            assert!(w[1] <= w[0] + 1e-9 * e0, "{name}: energy rose from {} to {} at t = {}", w[0], w[1], s.t[k + 1]);
         }
-        assert!(
-            *s.energy.last().unwrap() < 0.9 * e0,
-            "{name}: friction must dissipate energy"
-        );
+        assert!(*s.energy.last().unwrap() < 0.9 * e0, "{name}: friction must dissipate energy");
     }
 }
 
 #[test]
 fn isotropic_slip_never_grows_and_never_turns_while_sliding() {
     let lane = Lane::default();
-    let zones = [
-        zone(8, 32, 0.0, 35.0, 0.04),
-        zone(3, 7, 0.0, 35.0, 0.10),
-        zone(33, 37, 0.0, 35.0, 0.10),
-    ];
+    let zones = [zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)];
     let pat = OilPattern::from_zones("short", &zones, 0.2, &lane).unwrap();
     let shot = simulate(
         &isotropic_ball(),
@@ -241,22 +149,14 @@ fn isotropic_slip_never_grows_and_never_turns_while_sliding() {
             continue;
         }
         let n = u[0].hypot(u[1]);
-        assert!(
-            n <= prev + 1e-12,
-            "slip grew from {prev} to {n} at t = {}",
-            s.t[k]
-        );
+        assert!(n <= prev + 1e-12, "slip grew from {prev} to {n} at t = {}", s.t[k]);
         prev = n;
         // The direction never turns: the angle to the initial direction stays at the level of
         // round-off amplified by the dense output near the roll point (measured ≈ 1e-7 rad there,
         // 1e-16 elsewhere); a slip that really turned (an anisotropic core) turns by ~1e-2 rad.
         if n > 1e-6 {
             let angle = ((u[0] * u0[1] - u[1] * u0[0]) / (n * n0)).abs();
-            assert!(
-                angle < 1e-6,
-                "slip direction turned by {angle} rad at t = {}",
-                s.t[k]
-            );
+            assert!(angle < 1e-6, "slip direction turned by {angle} rad at t = {}", s.t[k]);
         }
     }
 }
@@ -269,38 +169,16 @@ fn rigid_and_paper_agree_for_an_isotropic_core() {
         let zones: Vec<Zone> = if name == "flat" {
             vec![zone(1, 39, 0.0, 40.0, 0.04)]
         } else {
-            vec![
-                zone(8, 32, 0.0, 35.0, 0.04),
-                zone(3, 7, 0.0, 35.0, 0.10),
-                zone(33, 37, 0.0, 35.0, 0.10),
-            ]
+            vec![zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)]
         };
         let pat = OilPattern::from_zones(name, &zones, 0.2, &lane).unwrap();
         for (board, angle) in [(11.5, 1.8), (10.0, 3.2), (20.0, 0.0), (25.0, -1.0)] {
             let rel = Release::paper(board, angle);
-            let a = simulate(
-                &ball,
-                &pat,
-                &rel,
-                &lane,
-                &opts(ModelKind::Rigid, 1e-9, None),
-            )
-            .unwrap();
-            let b = simulate(
-                &ball,
-                &pat,
-                &rel,
-                &lane,
-                &opts(ModelKind::Paper, 1e-9, None),
-            )
-            .unwrap();
+            let a = simulate(&ball, &pat, &rel, &lane, &opts(ModelKind::Rigid, 1e-9, None)).unwrap();
+            let b = simulate(&ball, &pat, &rel, &lane, &opts(ModelKind::Paper, 1e-9, None)).unwrap();
             assert_eq!(a.outcome, b.outcome);
-            let d = (a.end_position[0] - b.end_position[0])
-                .hypot(a.end_position[1] - b.end_position[1]);
-            assert!(
-                d < 1e-9,
-                "{name} board {board} angle {angle}: rigid and paper differ by {d} m"
-            );
+            let d = (a.end_position[0] - b.end_position[0]).hypot(a.end_position[1] - b.end_position[1]);
+            assert!(d < 1e-9, "{name} board {board} angle {angle}: rigid and paper differ by {d} m");
         }
     }
 }
@@ -310,37 +188,18 @@ fn left_handed_mirror_shot_gives_the_mirrored_path() {
     let lane = Lane::default();
     // An asymmetric pattern and its mirror image (board b ↔ 40 − b).
     let zones = [zone(5, 30, 0.0, 38.0, 0.04), zone(31, 36, 0.0, 30.0, 0.09)];
-    let mirrored: Vec<Zone> = zones
-        .iter()
-        .map(|z| {
-            zone(
-                40 - z.last_board,
-                40 - z.first_board,
-                z.start_ft,
-                z.end_ft,
-                z.mu,
-            )
-        })
-        .collect();
+    let mirrored: Vec<Zone> =
+        zones.iter().map(|z| zone(40 - z.last_board, 40 - z.first_board, z.start_ft, z.end_ft, z.mu)).collect();
     let pat_r = OilPattern::from_zones("r", &zones, 0.2, &lane).unwrap();
     let pat_l = OilPattern::from_zones("l", &mirrored, 0.2, &lane).unwrap();
     for model in [ModelKind::Rigid, ModelKind::Paper] {
         let ball = asymmetric_ball();
-        let r =
-            Release::from_bowler(12.0, 2.5, 16.5, 350.0, 60.0, 20.0, Hand::Right, 10.0).unwrap();
-        let l = Release {
-            hand: Hand::Left,
-            ..r
-        };
+        let r = Release::from_bowler(12.0, 2.5, 16.5, 350.0, 60.0, 20.0, Hand::Right, 10.0).unwrap();
+        let l = Release { hand: Hand::Left, ..r };
         let a = simulate(&ball, &pat_r, &r, &lane, &opts(model, 1e-9, Some(0.01))).unwrap();
         let b = simulate(&ball, &pat_l, &l, &lane, &opts(model, 1e-9, Some(0.01))).unwrap();
         assert_eq!(a.outcome, b.outcome);
-        assert!(
-            (a.entry_board - b.entry_board).abs() < 1e-9,
-            "{model:?}: {} vs {}",
-            a.entry_board,
-            b.entry_board
-        );
+        assert!((a.entry_board - b.entry_board).abs() < 1e-9, "{model:?}: {} vs {}", a.entry_board, b.entry_board);
         assert!((a.entry_angle_deg - b.entry_angle_deg).abs() < 1e-9);
         let (sa, sb) = (samples(&a), samples(&b));
         assert_eq!(sa.t.len(), sb.t.len());
@@ -361,32 +220,10 @@ fn paper_model_with_the_papers_core_moves_the_entry_as_measured() {
     let lane = Lane::paper();
     let flat = OilPattern::from_zones("flat", &[zone(1, 39, 0.0, 40.0, 0.04)], 0.2, &lane).unwrap();
     let rel = Release::paper(11.5, 1.8);
-    let iso = simulate(
-        &isotropic_ball(),
-        &flat,
-        &rel,
-        &lane,
-        &opts(ModelKind::Paper, 1e-9, None),
-    )
-    .unwrap();
-    let pap = simulate(
-        &Ball::paper(),
-        &flat,
-        &rel,
-        &lane,
-        &opts(ModelKind::Paper, 1e-9, None),
-    )
-    .unwrap();
-    assert!(
-        (iso.entry_offset - -0.104).abs() < 0.002,
-        "isotropic entry {}",
-        iso.entry_offset
-    );
-    assert!(
-        (pap.entry_offset - 0.075).abs() < 0.002,
-        "paper-model entry {}",
-        pap.entry_offset
-    );
+    let iso = simulate(&isotropic_ball(), &flat, &rel, &lane, &opts(ModelKind::Paper, 1e-9, None)).unwrap();
+    let pap = simulate(&Ball::paper(), &flat, &rel, &lane, &opts(ModelKind::Paper, 1e-9, None)).unwrap();
+    assert!((iso.entry_offset - -0.104).abs() < 0.002, "isotropic entry {}", iso.entry_offset);
+    assert!((pap.entry_offset - 0.075).abs() < 0.002, "paper-model entry {}", pap.entry_offset);
 }
 
 #[test]
@@ -394,23 +231,9 @@ fn results_do_not_depend_on_sample_dt() {
     let lane = Lane::default();
     let pat = OilPattern::from_zones("flat", &[zone(1, 39, 0.0, 40.0, 0.04)], 0.2, &lane).unwrap();
     let rel = Release::paper(11.5, 1.8);
-    let base = simulate(
-        &Ball::paper(),
-        &pat,
-        &rel,
-        &lane,
-        &opts(ModelKind::Rigid, 1e-8, None),
-    )
-    .unwrap();
+    let base = simulate(&Ball::paper(), &pat, &rel, &lane, &opts(ModelKind::Rigid, 1e-8, None)).unwrap();
     for dt in [0.001, 0.0137, 0.5] {
-        let s = simulate(
-            &Ball::paper(),
-            &pat,
-            &rel,
-            &lane,
-            &opts(ModelKind::Rigid, 1e-8, Some(dt)),
-        )
-        .unwrap();
+        let s = simulate(&Ball::paper(), &pat, &rel, &lane, &opts(ModelKind::Rigid, 1e-8, Some(dt))).unwrap();
         assert_eq!(s.end_position, base.end_position);
         assert_eq!(s.t_roll, base.t_roll);
         assert_eq!(s.n_steps, base.n_steps);
@@ -425,47 +248,24 @@ fn stick_slip_band_results_converge_as_the_band_shrinks_without_step_collapse() 
     // stick-slips after the roll point. Halving the regularisation band must move the result by
     // less each time (O(ε) convergence), and the step count must stay bounded.
     let lane = Lane::default();
-    let zones = [
-        zone(8, 32, 0.0, 35.0, 0.04),
-        zone(3, 7, 0.0, 35.0, 0.10),
-        zone(33, 37, 0.0, 35.0, 0.10),
-    ];
+    let zones = [zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)];
     let pat = OilPattern::from_zones("short", &zones, 0.2, &lane).unwrap();
     let ball = Ball::from_bowler(15.0, 2.48, 0.054, 0.016, 8.55).unwrap();
     let rel = Release::paper(11.5, 1.8);
     let mut angles = vec![];
     let mut positions = vec![];
     for eps in [0.02, 0.01, 0.005, 0.0025] {
-        let o = ShotOptions {
-            rtol: 1e-9,
-            stick_slip_band: eps,
-            ..Default::default()
-        };
+        let o = ShotOptions { rtol: 1e-9, stick_slip_band: eps, ..Default::default() };
         let s = simulate(&ball, &pat, &rel, &lane, &o).unwrap();
         assert_eq!(s.outcome, Outcome::Pins, "eps {eps}: {}", s.reason);
-        assert!(
-            s.n_steps + s.n_rejected < 3000,
-            "eps {eps}: {} steps, {} rejected",
-            s.n_steps,
-            s.n_rejected
-        );
-        assert!(
-            s.n_events > 6,
-            "eps {eps}: the core should stick-slip (only {} events)",
-            s.n_events
-        );
+        assert!(s.n_steps + s.n_rejected < 3000, "eps {eps}: {} steps, {} rejected", s.n_steps, s.n_rejected);
+        assert!(s.n_events > 6, "eps {eps}: the core should stick-slip (only {} events)", s.n_events);
         angles.push(s.entry_angle_deg);
         positions.push(s.end_position[0]);
     }
     let da: Vec<f64> = angles.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
-    assert!(
-        da[1] < da[0] && da[2] < da[1],
-        "entry angle differences do not shrink: {da:?}"
-    );
+    assert!(da[1] < da[0] && da[2] < da[1], "entry angle differences do not shrink: {da:?}");
     assert!(da[2] < 0.005, "entry angle still moves by {} deg", da[2]);
-    let dx = positions
-        .windows(2)
-        .map(|w| (w[1] - w[0]).abs())
-        .fold(0.0, f64::max);
+    let dx = positions.windows(2).map(|w| (w[1] - w[0]).abs()).fold(0.0, f64::max);
     assert!(dx < 5e-5, "entry position moves by {dx} m between bands");
 }

@@ -216,6 +216,8 @@ def simulate(
     sample_dt: float | None = 0.01,
     max_steps: int = 20000,
     h_max: float = 0.25,
+    stick_slip_band: float = 0.01,
 ) -> dict[str, Any]:
     """Simulate one shot; a dict of metrics (SI units, boards, deg, rpm) and, unless `sample_dt`
-    (s) is None, sampled arrays. See `bowlcore.Shot`."""
+    (s) is None, sampled arrays. `h_max`: largest step, s; `stick_slip_band`: friction
+    regularisation band for stick-slip, m/s. See `bowlcore.Shot`."""

@@ -42,21 +42,13 @@ impl PyBall {
     #[new]
     #[pyo3(signature = (mass, radius, rg, diff, int_diff = 0.0))]
     fn new(mass: f64, radius: f64, rg: f64, diff: f64, int_diff: f64) -> PyResult<Self> {
-        Ball::new(mass, radius, rg, diff, int_diff)
-            .map(|inner| PyBall { inner })
-            .map_err(err)
+        Ball::new(mass, radius, rg, diff, int_diff).map(|inner| PyBall { inner }).map_err(err)
     }
 
     /// A ball from bowler units: weight (lb), RG and differentials (in), diameter (in).
     #[staticmethod]
     #[pyo3(signature = (weight_lb, rg_in, diff_in, int_diff_in = 0.0, diameter_in = 8.55))]
-    fn from_bowler(
-        weight_lb: f64,
-        rg_in: f64,
-        diff_in: f64,
-        int_diff_in: f64,
-        diameter_in: f64,
-    ) -> PyResult<Self> {
+    fn from_bowler(weight_lb: f64, rg_in: f64, diff_in: f64, int_diff_in: f64, diameter_in: f64) -> PyResult<Self> {
         Ball::from_bowler(weight_lb, rg_in, diff_in, int_diff_in, diameter_in)
             .map(|inner| PyBall { inner })
             .map_err(err)
@@ -65,9 +57,7 @@ impl PyBall {
     /// The seed paper's ball: 6.8 kg, r 10.85 cm, RG 6.35 cm, diff 0.1 cm, int_diff 0.
     #[staticmethod]
     fn paper() -> Self {
-        PyBall {
-            inner: Ball::paper(),
-        }
+        PyBall { inner: Ball::paper() }
     }
 
     /// Mass, kg.
@@ -134,10 +124,7 @@ impl PyBall {
     }
     fn __repr__(&self) -> String {
         let b = &self.inner;
-        format!(
-            "Ball(mass={}, radius={}, rg={}, diff={}, int_diff={})",
-            b.mass, b.radius, b.rg, b.diff, b.int_diff
-        )
+        format!("Ball(mass={}, radius={}, rg={}, diff={}, int_diff={})", b.mass, b.radius, b.rg, b.diff, b.int_diff)
     }
 }
 
@@ -164,25 +151,11 @@ fn omega3(omega: Vec<f64>) -> PyResult<[f64; 3]> {
 impl PyRelease {
     #[new]
     #[pyo3(signature = (board, angle_deg, speed, omega, hand = "right", core_angle_deg = 0.0))]
-    fn new(
-        board: f64,
-        angle_deg: f64,
-        speed: f64,
-        omega: Vec<f64>,
-        hand: &str,
-        core_angle_deg: f64,
-    ) -> PyResult<Self> {
+    fn new(board: f64, angle_deg: f64, speed: f64, omega: Vec<f64>, hand: &str, core_angle_deg: f64) -> PyResult<Self> {
         let hand = Hand::parse(hand).map_err(err)?;
-        Release::new(
-            board,
-            angle_deg,
-            speed,
-            omega3(omega)?,
-            hand,
-            core_angle_deg,
-        )
-        .map(|inner| PyRelease { inner })
-        .map_err(err)
+        Release::new(board, angle_deg, speed, omega3(omega)?, hand, core_angle_deg)
+            .map(|inner| PyRelease { inner })
+            .map_err(err)
     }
 
     /// A release in bowler units: speed (mph), rev rate (rpm), axis rotation and tilt (deg) relative
@@ -320,28 +293,18 @@ impl PyLane {
     #[pyo3(signature = (length_ft = 60.0, boards = 39, width_in = 41.5))]
     fn new(length_ft: f64, boards: i64, width_in: f64) -> PyResult<Self> {
         if !(1..=1000).contains(&boards) {
-            return Err(err(BowlError::invalid(
-                "boards",
-                boards,
-                "must be in [1, 1000]",
-            )));
+            return Err(err(BowlError::invalid("boards", boards, "must be in [1, 1000]")));
         }
         crate::error::positive("width_in", width_in).map_err(err)?;
         crate::error::positive("length_ft", length_ft).map_err(err)?;
-        Lane::new(
-            length_ft * M_PER_FT,
-            boards as u32,
-            width_in * M_PER_IN / boards as f64,
-        )
-        .map(|inner| PyLane { inner })
-        .map_err(err)
+        Lane::new(length_ft * M_PER_FT, boards as u32, width_in * M_PER_IN / boards as f64)
+            .map(|inner| PyLane { inner })
+            .map_err(err)
     }
     /// The seed paper's lane: 39 boards of 2.74 cm.
     #[staticmethod]
     fn paper() -> Self {
-        PyLane {
-            inner: Lane::paper(),
-        }
+        PyLane { inner: Lane::paper() }
     }
     /// Foul line to head pin, m.
     #[getter]
@@ -371,9 +334,7 @@ impl PyLane {
     /// Lane-frame x (m; 0 at the centre board, + toward the right gutter) of a ball on `board`.
     #[pyo3(signature = (board, hand = "right"))]
     fn board_to_x(&self, board: f64, hand: &str) -> PyResult<f64> {
-        Ok(self
-            .inner
-            .board_to_x(board, Hand::parse(hand).map_err(err)?))
+        Ok(self.inner.board_to_x(board, Hand::parse(hand).map_err(err)?))
     }
     /// Board (bowler's count) of a ball centred at lane-frame `x` (m).
     #[pyo3(signature = (x, hand = "right"))]
@@ -401,11 +362,7 @@ fn integral_board(name: String, v: f64) -> PyResult<u32> {
     if v.is_finite() && v.fract() == 0.0 && (1.0..=1000.0).contains(&v) {
         Ok(v as u32)
     } else {
-        Err(err(BowlError::invalid(
-            name,
-            v,
-            "must be a whole board number >= 1",
-        )))
+        Err(err(BowlError::invalid(name, v, "must be a whole board number >= 1")))
     }
 }
 
@@ -415,12 +372,7 @@ impl PyOilPattern {
     /// counted from the right gutter; distances in feet from the foul line; dry μ elsewhere.
     #[staticmethod]
     #[pyo3(signature = (zones, dry_mu = 0.2, name = "custom", lane = None))]
-    fn from_zones(
-        zones: Vec<Vec<f64>>,
-        dry_mu: f64,
-        name: &str,
-        lane: Option<PyRef<'_, PyLane>>,
-    ) -> PyResult<Self> {
+    fn from_zones(zones: Vec<Vec<f64>>, dry_mu: f64, name: &str, lane: Option<PyRef<'_, PyLane>>) -> PyResult<Self> {
         let lane = lane_or_default(lane);
         let mut zs = Vec::with_capacity(zones.len());
         for (i, z) in zones.iter().enumerate() {
@@ -439,9 +391,7 @@ impl PyOilPattern {
                 mu: z[4],
             });
         }
-        OilPattern::from_zones(name, &zs, dry_mu, &lane)
-            .map(|inner| PyOilPattern { inner })
-            .map_err(err)
+        OilPattern::from_zones(name, &zs, dry_mu, &lane).map(|inner| PyOilPattern { inner }).map_err(err)
     }
 
     /// A pattern from a grid `mu[row, board]`: rows of `foot_step` ft from the foul line, one column
@@ -459,9 +409,7 @@ impl PyOilPattern {
         let lane = lane_or_default(lane);
         let np = py.import("numpy")?;
         let arr = np.call_method1("asarray", (mu, np.getattr("float64")?))?;
-        let arr = arr
-            .cast_into::<numpy::PyArrayDyn<f64>>()
-            .map_err(PyErr::from)?;
+        let arr = arr.cast_into::<numpy::PyArrayDyn<f64>>().map_err(PyErr::from)?;
         let shape = arr.shape().to_vec();
         if shape.len() != 2 {
             return Err(err(BowlError::InvalidShape {
@@ -499,11 +447,7 @@ impl PyOilPattern {
     /// The zones `(first_board, last_board, start_ft, end_ft, mu)` (empty for a grid pattern).
     #[getter]
     fn zones(&self) -> Vec<(u32, u32, f64, f64, f64)> {
-        self.inner
-            .zones
-            .iter()
-            .map(|z| (z.first_board, z.last_board, z.start_ft, z.end_ft, z.mu))
-            .collect()
+        self.inner.zones.iter().map(|z| (z.first_board, z.last_board, z.start_ft, z.end_ft, z.mu)).collect()
     }
     /// μ at boards (continuous, from the right gutter: board b spans [b − 1, b]) and distances (ft).
     fn mu_at<'py>(
@@ -520,11 +464,7 @@ impl PyOilPattern {
                 expected: format!("length of board ({})", b.len()),
             }));
         }
-        Ok(b.iter()
-            .zip(f)
-            .map(|(&b, &f)| self.inner.mu_at_board_ft(b, f))
-            .collect::<Vec<_>>()
-            .into_pyarray(py))
+        Ok(b.iter().zip(f).map(|(&b, &f)| self.inner.mu_at_board_ft(b, f)).collect::<Vec<_>>().into_pyarray(py))
     }
     fn __repr__(&self) -> String {
         format!(
@@ -555,25 +495,12 @@ fn simulate<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let model = ModelKind::parse(model).map_err(err)?;
     if max_steps < 1 {
-        return Err(err(BowlError::invalid(
-            "max_steps",
-            max_steps,
-            "must be >= 1",
-        )));
+        return Err(err(BowlError::invalid("max_steps", max_steps, "must be >= 1")));
     }
     let lane = lane_or_default(lane);
-    let opts = ShotOptions {
-        stick_slip_band,
-        model,
-        rtol,
-        h_max,
-        max_steps: max_steps as u64,
-        sample_dt,
-    };
+    let opts = ShotOptions { stick_slip_band, model, rtol, h_max, max_steps: max_steps as u64, sample_dt };
     let (b, p, r) = (ball.inner, pattern.inner.clone(), release.inner);
-    let shot = py
-        .detach(move || shot::simulate(&b, &p, &r, &lane, &opts))
-        .map_err(err)?;
+    let shot = py.detach(move || shot::simulate(&b, &p, &r, &lane, &opts)).map_err(err)?;
     let d = PyDict::new(py);
     d.set_item("outcome", shot.outcome.name())?;
     d.set_item("reason", &shot.reason)?;
@@ -593,10 +520,7 @@ fn simulate<'py>(
     ] {
         d.set_item(k, v)?;
     }
-    d.set_item(
-        "end_position_m",
-        (shot.end_position[0], shot.end_position[1]),
-    )?;
+    d.set_item("end_position_m", (shot.end_position[0], shot.end_position[1]))?;
     d.set_item("n_steps", shot.n_steps)?;
     d.set_item("n_rejected", shot.n_rejected)?;
     d.set_item("n_eval", shot.n_eval)?;
@@ -616,19 +540,12 @@ fn simulate<'py>(
             .map_err(|e| PyValueError::new_err(e.to_string()))?;
         d.set_item(
             "slip_speed",
-            s.slip
-                .iter()
-                .map(|u| crate::dynamics::norm2(*u))
-                .collect::<Vec<_>>()
-                .into_pyarray(py),
+            s.slip.iter().map(|u| crate::dynamics::norm2(*u)).collect::<Vec<_>>().into_pyarray(py),
         )?;
         d.set_item("slip", u.into_pyarray(py))?;
         d.set_item("energy", s.energy.into_pyarray(py))?;
         d.set_item("omega", rows3(s.omega)?.into_pyarray(py))?;
-        d.set_item(
-            "contact_momentum",
-            rows3(s.contact_momentum)?.into_pyarray(py),
-        )?;
+        d.set_item("contact_momentum", rows3(s.contact_momentum)?.into_pyarray(py))?;
         d.set_item("mu", s.mu.into_pyarray(py))?;
         d.set_item("phase", s.phase.into_pyarray(py))?;
     }

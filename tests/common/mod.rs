@@ -17,10 +17,7 @@ pub fn rects(zones: &[Zone], lane: &Lane) -> Vec<Rect> {
     zones
         .iter()
         .map(|z| Rect {
-            x: [
-                hw - z.last_board as f64 * bw,
-                hw - (z.first_board - 1) as f64 * bw,
-            ],
+            x: [hw - z.last_board as f64 * bw, hw - (z.first_board - 1) as f64 * bw],
             y: [z.start_ft * 0.3048, z.end_ft * 0.3048],
             mu: z.mu,
         })
@@ -28,33 +25,14 @@ pub fn rects(zones: &[Zone], lane: &Lane) -> Vec<Rect> {
 }
 
 pub fn zone(first: u32, last: u32, start_ft: f64, end_ft: f64, mu: f64) -> Zone {
-    Zone {
-        first_board: first,
-        last_board: last,
-        start_ft,
-        end_ft,
-        mu,
-    }
+    Zone { first_board: first, last_board: last, start_ft, end_ft, mu }
 }
 
 /// Closed-form end of an isotropic shot: (entry x, t_roll, t at the pins, gutter?).
-pub fn exact(
-    ball: &Ball,
-    zones: &[Zone],
-    dry: f64,
-    rel: &Release,
-    lane: &Lane,
-) -> bowlcore::reference::ExactEnd {
+pub fn exact(ball: &Ball, zones: &[Zone], dry: f64, rel: &Release, lane: &Lane) -> bowlcore::reference::ExactEnd {
     let li = rel.lane_initial(lane).unwrap();
-    let u0 = [
-        li.vx - ball.radius * li.omega.y,
-        li.vy + ball.radius * li.omega.x,
-    ];
-    IsotropicShot {
-        r: ball.radius,
-        k: ball.rg,
-    }
-    .run(
+    let u0 = [li.vx - ball.radius * li.omega.y, li.vy + ball.radius * li.omega.x];
+    IsotropicShot { r: ball.radius, k: ball.rg }.run(
         &rects(zones, lane),
         dry,
         [li.x, 0.0],
@@ -66,12 +44,7 @@ pub fn exact(
 }
 
 pub fn opts(model: ModelKind, rtol: f64, sample_dt: Option<f64>) -> ShotOptions {
-    ShotOptions {
-        model,
-        rtol,
-        sample_dt,
-        ..Default::default()
-    }
+    ShotOptions { model, rtol, sample_dt, ..Default::default() }
 }
 
 pub fn samples(s: &Shot) -> &Samples {

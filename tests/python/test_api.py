@@ -174,9 +174,7 @@ def test_board_x_round_trip(hand: str) -> None:
     assert lane.x_to_board(0.0, hand) == pytest.approx(20.0, abs=1e-12)
     sign = 1.0 if hand == "right" else -1.0
     # Board 1 is on the hand side (+x for a right-hander), half a board in from the gutter.
-    assert lane.board_to_x(1.0, hand) == pytest.approx(
-        sign * (lane.width / 2 - lane.board_width / 2), rel=1e-12
-    )
+    assert lane.board_to_x(1.0, hand) == pytest.approx(sign * (lane.width / 2 - lane.board_width / 2), rel=1e-12)
     assert lane.board_to_x(0.5, hand) == pytest.approx(sign * lane.width / 2, rel=1e-12)
     for board in np.linspace(0.5, 39.5, 53):
         x = lane.board_to_x(float(board), hand)
@@ -301,9 +299,7 @@ def test_oil_pattern_queries() -> None:
     grid[:, 0] = 0.15  # board 1 (right gutter) drier
     g = OilPattern.from_grid(grid, dry_mu=0.25, name="g")
     assert g.name == "g" and g.zones == [] and g.length_ft == pytest.approx(10.0)
-    np.testing.assert_array_equal(
-        g.mu_at(np.array([0.5, 1.5, 20.0]), np.array([5.0, 5.0, 12.0])), [0.15, 0.05, 0.25]
-    )
+    np.testing.assert_array_equal(g.mu_at(np.array([0.5, 1.5, 20.0]), np.array([5.0, 5.0, 12.0])), [0.15, 0.05, 0.25])
 
 
 # ---------------------------------------------------------------------------------------------
@@ -428,6 +424,9 @@ def test_lane_rejects_bad_input() -> None:
         (dict(sample_dt=0.0), "sample_dt"),
         (dict(max_steps=0), "max_steps"),
         (dict(max_steps=-5), "max_steps"),
+        (dict(stick_slip_band=0.0), "stick_slip_band"),
+        (dict(stick_slip_band=NAN), "stick_slip_band"),
+        (dict(stick_slip_band=2.0), "stick_slip_band"),
     ],
 )
 def test_simulate_rejects_bad_options(kwargs: dict[str, Any], name: str) -> None:
@@ -438,13 +437,29 @@ def test_simulate_rejects_bad_options(kwargs: dict[str, Any], name: str) -> None
     )
 
 
+@pytest.mark.parametrize("h_max", [0.0, -0.1, NAN])
+def test_core_simulate_rejects_bad_h_max(h_max: float) -> None:
+    raises_naming(
+        BowlcoreError,
+        "h_max",
+        lambda: bowlcore._core.simulate(Ball.paper(), patterns.load("flat"), Release.paper(), h_max=h_max),
+    )
+
+
+def test_core_simulate_without_samples_has_no_arrays() -> None:
+    d = bowlcore._core.simulate(Ball.paper(), patterns.load("flat"), Release.paper(), sample_dt=None)
+    assert "t" not in d and "x" not in d
+    assert d["outcome"] in {"pins", "gutter", "stalled"}
+    assert d["end_position_m"] == pytest.approx(
+        bowlcore.simulate(Ball.paper(), patterns.load("flat"), Release.paper()).end_position_m, abs=0
+    )
+
+
 @pytest.mark.parametrize("board", [45.0, -3.0, 0.0, 40.0])
 @pytest.mark.parametrize("hand", ["right", "left"])
 def test_simulate_rejects_board_off_the_lane(board: float, hand: str) -> None:
     release = Release(board, 1.8, 8.0, (-30, -30, 10), hand=hand)  # valid on its own
-    raises_naming(
-        BowlcoreError, "board", lambda: bowlcore.simulate(Ball.paper(), patterns.load("flat"), release)
-    )
+    raises_naming(BowlcoreError, "board", lambda: bowlcore.simulate(Ball.paper(), patterns.load("flat"), release))
 
 
 def test_simulate_rejects_wrong_types() -> None:
@@ -510,9 +525,7 @@ def test_from_grid_rejects_bad_values(value: float) -> None:
     grid[3, 5] = value
     e = raises_naming(BowlcoreError, "mu", lambda: OilPattern.from_grid(grid))
     assert "[3, 5]" in str(e)
-    raises_naming(
-        BowlcoreError, "foot_step", lambda: OilPattern.from_grid(np.full((10, 39), 0.04), foot_step=0)
-    )
+    raises_naming(BowlcoreError, "foot_step", lambda: OilPattern.from_grid(np.full((10, 39), 0.04), foot_step=0))
 
 
 def test_load_unknown_pattern() -> None:
