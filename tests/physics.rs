@@ -269,3 +269,36 @@ fn stick_slip_band_results_converge_as_the_band_shrinks_without_step_collapse() 
     let dx = positions.windows(2).map(|w| (w[1] - w[0]).abs()).fold(0.0, f64::max);
     assert!(dx < 5e-5, "entry position moves by {dx} m between bands");
 }
+
+#[test]
+fn grid_pattern_matches_zones_and_the_closed_form_across_many_cells() {
+    let lane = Lane::default();
+    // The flat pattern written as a per-foot grid is the same friction map as its one zone.
+    let flat_grid: Vec<f64> = vec![0.04; 40 * 39];
+    let g = OilPattern::from_grid("flat-grid", &flat_grid, 40, 39, 1.0, 0.2, &lane).unwrap();
+    let z = OilPattern::from_zones("flat", &[zone(1, 39, 0.0, 40.0, 0.04)], 0.2, &lane).unwrap();
+    assert_eq!(g.friction_map(&lane).unwrap(), z.friction_map(&lane).unwrap());
+    // A grid whose μ changes from every cell to the next: an isotropic ball crosses ~60 cell edges
+    // and must still match the closed form.
+    let rows = 45;
+    let mut mu = vec![0.0; rows * 39];
+    let mut zones = vec![];
+    for r in 0..rows {
+        for b in 0..39 {
+            let m = 0.03 + 0.01 * ((r + 2 * b) % 4) as f64;
+            mu[r * 39 + b] = m;
+            zones.push(zone(b as u32 + 1, b as u32 + 1, r as f64, r as f64 + 1.0, m));
+        }
+    }
+    let pat = OilPattern::from_grid("checker", &mu, rows, 39, 1.0, 0.2, &lane).unwrap();
+    let ball = isotropic_ball();
+    for (board, angle) in [(11.5, 1.8), (15.0, 2.5), (8.0, 0.7)] {
+        let rel = Release::paper(board, angle);
+        let ex = exact(&ball, &zones, 0.2, &rel, &lane);
+        let s = simulate(&ball, &pat, &rel, &lane, &opts(ModelKind::Rigid, 1e-9, None)).unwrap();
+        assert_eq!(s.outcome, if ex.gutter { Outcome::Gutter } else { Outcome::Pins });
+        let d = (s.end_position[0] - ex.state.p[0]).hypot(s.end_position[1] - ex.state.p[1]);
+        assert!(d < 1e-6, "board {board} angle {angle}: {d} m from the closed form");
+        assert!(s.n_events > 40, "board {board} angle {angle}: only {} events", s.n_events);
+    }
+}
