@@ -552,6 +552,15 @@ fn run<const N: usize, M: BallModel<N>>(
     let cell = map.locate(rel.x, 0.0, rel.vx, rel.vy);
     let u0 = model.slip(&y0);
     let un = norm2(u0);
+    // An asymmetric core's slip spirals into zero; below rtol = 1e-8 the snap threshold 100·rtol
+    // would fall under the landing slip, leaving slips between them with neither the landing cap
+    // nor the snap (steps then shrink with |u|). Keep the snap above the landing slip for such cores;
+    // an isotropic ball keeps the exact zero (its slip falls in a straight line).
+    let snap = if model.rolling_needs_friction() {
+        slip_snap(opts.rtol).max(2.5 * landing_slip(opts.rtol))
+    } else {
+        slip_snap(opts.rtol)
+    };
     let mut d = Driver {
         model,
 
@@ -564,8 +573,8 @@ fn run<const N: usize, M: BallModel<N>>(
         hint: if un > 0.0 { [u0[0] / un, u0[1] / un] } else { [0.0, 1.0] },
         shot: nan_shot(opts.sample_dt.is_some()),
         next_sample: 0.0,
-        slip_snap: slip_snap(opts.rtol),
-        armed: un > slip_snap(opts.rtol),
+        slip_snap: snap,
+        armed: un > snap,
         snap_pending: None,
         landing: landing_slip(opts.rtol),
         margin_start: None,
@@ -662,17 +671,22 @@ fn run<const N: usize, M: BallModel<N>>(
         }
         let x_stops = [Stop::GutterRight, Stop::GutterLeft, Stop::CellXLo, Stop::CellXHi];
         let mut x_prev = ystart[0];
+        // A step that starts exactly on an edge (a restart there) counts as inside until the
+        // value leaves zero; a ball running exactly along an edge (value 0 → 0) is not crossing it.
+        let mut on_edge = [true; 4];
         for k in 1..=POSITION_SAMPLES {
             let th = k as f64 / POSITION_SAMPLES as f64;
             if best.is_some_and(|(r, _)| r < th - 1.0 / POSITION_SAMPLES as f64) {
                 break;
             }
             let x = if k == POSITION_SAMPLES { stepper.y[0] } else { dense.component(0, th) };
-            for e in x_stops {
+            for (ie, &e) in x_stops.iter().enumerate() {
                 let gb = pos_value(e, x, 0.0);
-                if gb <= 0.0 {
-                    let ga = pos_value(e, x_prev, 0.0);
-                    let ga = if k == 1 { ga.max(f64::MIN_POSITIVE) } else { ga };
+                let ga_raw = pos_value(e, x_prev, 0.0);
+                let was_on_edge = on_edge[ie] && ga_raw == 0.0;
+                on_edge[ie] = was_on_edge && gb == 0.0;
+                if gb < 0.0 || (gb == 0.0 && !was_on_edge) {
+                    let ga = if k == 1 || was_on_edge { ga_raw.max(f64::MIN_POSITIVE) } else { ga_raw };
                     if ga > 0.0 {
                         let a = (k - 1) as f64 / POSITION_SAMPLES as f64;
                         let root = locate_root(a, ga, th, gb, theta_tol, |t| pos_value(e, dense.component(0, t), 0.0));

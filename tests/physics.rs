@@ -302,3 +302,42 @@ fn grid_pattern_matches_zones_and_the_closed_form_across_many_cells() {
         assert!(s.n_events > 40, "board {board} angle {angle}: only {} events", s.n_events);
     }
 }
+
+#[test]
+fn regression_ball_running_exactly_along_a_cell_edge_reaches_the_pins() {
+    // Board 7.5 is the edge between the short pattern's boards 7 and 8; angle 0 with pure forward
+    // roll keeps an isotropic ball exactly on it. This once restarted on the edge forever.
+    let lane = Lane::default();
+    let zones = [zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)];
+    let pat = OilPattern::from_zones("short", &zones, 0.2, &lane).unwrap();
+    for ball in [isotropic_ball(), Ball::paper()] {
+        for board in [2.5, 7.5, 32.5] {
+            for model in [ModelKind::Rigid, ModelKind::Paper] {
+                let rel = Release::from_bowler(board, 0.0, 17.0, 400.0, 0.0, 0.0, Hand::Right, 0.0).unwrap();
+                let s = simulate(&ball, &pat, &rel, &lane, &opts(model, 1e-8, None)).unwrap();
+                assert_eq!(s.outcome, Outcome::Pins, "board {board} {model:?}: {}", s.reason);
+                assert!(s.n_steps + s.n_events < 2000, "board {board} {model:?}: {} steps", s.n_steps);
+            }
+        }
+    }
+}
+
+#[test]
+fn regression_asymmetric_slip_does_not_stall_between_landing_and_snap_at_tight_rtol() {
+    // Below rtol 1e-8 the slip of an asymmetric core could hover between the snap threshold and
+    // the landing slip with ever smaller steps until the step limit.
+    let lane = Lane::default();
+    let pat = OilPattern::from_zones("flat35", &[zone(1, 39, 0.0, 35.0, 0.04)], 0.2, &lane).unwrap();
+    let ball = Ball::from_bowler(15.0, 2.50, 0.050, 0.020, 8.55).unwrap();
+    let rel = Release::from_bowler(5.0, -1.0, 12.0, 250.0, 20.0, 15.0, Hand::Right, 0.0).unwrap();
+    let mut ends = vec![];
+    for rtol in [1e-8, 1e-10, 1e-12] {
+        let o = ShotOptions { rtol, max_steps: 50_000, ..Default::default() };
+        let s = simulate(&ball, &pat, &rel, &lane, &o).unwrap();
+        assert_ne!(s.outcome, Outcome::Error, "rtol {rtol}: {}", s.reason);
+        assert!(s.n_steps + s.n_rejected < 10_000, "rtol {rtol}: {} steps", s.n_steps);
+        ends.push(s.end_position[0]);
+    }
+    // Converged: the snap moves the path by O(u_snap²/(μ g)), far below a micrometre.
+    assert!((ends[1] - ends[2]).abs() < 1e-6 && (ends[0] - ends[2]).abs() < 1e-5, "end x {ends:?}");
+}

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass, field
 from typing import Any, Optional
 
@@ -192,6 +193,8 @@ def simulate(
     _require("release", release, Release)
     if lane is not None:
         _require("lane", lane, Lane)
+    if sample_dt is not None and (isinstance(sample_dt, bool) or not isinstance(sample_dt, numbers.Real)):
+        raise TypeError(f"sample_dt must be a real number or None, got {type(sample_dt).__name__}")
     used_lane = lane if lane is not None else Lane()
     d = _core.simulate(
         ball,

@@ -10,7 +10,7 @@ use crate::units::{M_PER_FT, M_PER_IN};
 use crate::Ball;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -23,6 +23,32 @@ pyo3::create_exception!(
 
 fn err(e: BowlError) -> PyErr {
     BowlcoreError::new_err(e.to_string())
+}
+
+/// A real-number argument; a wrong type is a `TypeError` naming the parameter (PyO3's own message
+/// names it only in an exception note, which Python < 3.11 does not show).
+type Arg<'a, 'py> = &'a Bound<'py, PyAny>;
+
+fn real(v: Arg<'_, '_>, name: &str) -> PyResult<f64> {
+    v.extract::<f64>().map_err(|_| {
+        let ty = v.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+        PyTypeError::new_err(format!("{name} must be a real number, got {ty}"))
+    })
+}
+
+fn real_or(v: Option<Arg<'_, '_>>, name: &str, default: f64) -> PyResult<f64> {
+    v.map_or(Ok(default), |v| real(v, name))
+}
+
+fn integer(v: Arg<'_, '_>, name: &str) -> PyResult<i64> {
+    if v.is_instance_of::<pyo3::types::PyFloat>() {
+        let ty = "float";
+        return Err(PyTypeError::new_err(format!("{name} must be an integer, got {ty}")));
+    }
+    v.extract::<i64>().map_err(|_| {
+        let ty = v.get_type().name().map(|n| n.to_string()).unwrap_or_else(|_| "?".into());
+        PyTypeError::new_err(format!("{name} must be an integer, got {ty}"))
+    })
 }
 
 fn lane_or_default(lane: Option<PyRef<'_, PyLane>>) -> Lane {
@@ -40,15 +66,28 @@ pub struct PyBall {
 #[pymethods]
 impl PyBall {
     #[new]
-    #[pyo3(signature = (mass, radius, rg, diff, int_diff = 0.0))]
-    fn new(mass: f64, radius: f64, rg: f64, diff: f64, int_diff: f64) -> PyResult<Self> {
+    #[pyo3(signature = (mass, radius, rg, diff, int_diff = None))]
+    fn new(mass: Arg, radius: Arg, rg: Arg, diff: Arg, int_diff: Option<Arg>) -> PyResult<Self> {
+        let (mass, radius, rg, diff) =
+            (real(mass, "mass")?, real(radius, "radius")?, real(rg, "rg")?, real(diff, "diff")?);
+        let int_diff = real_or(int_diff, "int_diff", 0.0)?;
         Ball::new(mass, radius, rg, diff, int_diff).map(|inner| PyBall { inner }).map_err(err)
     }
 
     /// A ball from bowler units: weight (lb), RG and differentials (in), diameter (in).
     #[staticmethod]
-    #[pyo3(signature = (weight_lb, rg_in, diff_in, int_diff_in = 0.0, diameter_in = 8.55))]
-    fn from_bowler(weight_lb: f64, rg_in: f64, diff_in: f64, int_diff_in: f64, diameter_in: f64) -> PyResult<Self> {
+    #[pyo3(signature = (weight_lb, rg_in, diff_in, int_diff_in = None, diameter_in = None))]
+    fn from_bowler(
+        weight_lb: Arg,
+        rg_in: Arg,
+        diff_in: Arg,
+        int_diff_in: Option<Arg>,
+        diameter_in: Option<Arg>,
+    ) -> PyResult<Self> {
+        let (weight_lb, rg_in, diff_in) =
+            (real(weight_lb, "weight_lb")?, real(rg_in, "rg_in")?, real(diff_in, "diff_in")?);
+        let int_diff_in = real_or(int_diff_in, "int_diff_in", 0.0)?;
+        let diameter_in = real_or(diameter_in, "diameter_in", 8.55)?;
         Ball::from_bowler(weight_lb, rg_in, diff_in, int_diff_in, diameter_in)
             .map(|inner| PyBall { inner })
             .map_err(err)
@@ -150,9 +189,23 @@ fn omega3(omega: Vec<f64>) -> PyResult<[f64; 3]> {
 #[pymethods]
 impl PyRelease {
     #[new]
-    #[pyo3(signature = (board, angle_deg, speed, omega, hand = "right", core_angle_deg = 0.0))]
-    fn new(board: f64, angle_deg: f64, speed: f64, omega: Vec<f64>, hand: &str, core_angle_deg: f64) -> PyResult<Self> {
+    #[pyo3(signature = (board, angle_deg, speed, omega, hand = "right", core_angle_deg = None))]
+    fn new(
+        board: Arg,
+        angle_deg: Arg,
+        speed: Arg,
+        omega: Arg,
+        hand: &str,
+        core_angle_deg: Option<Arg>,
+    ) -> PyResult<Self> {
         let hand = Hand::parse(hand).map_err(err)?;
+        let (board, angle_deg, speed) = (real(board, "board")?, real(angle_deg, "angle_deg")?, real(speed, "speed")?);
+        let core_angle_deg = real_or(core_angle_deg, "core_angle_deg", 0.0)?;
+        let omega: Vec<f64> = if omega.is_instance_of::<pyo3::types::PyString>() {
+            return Err(PyTypeError::new_err("omega must be a sequence of 3 real numbers (rad/s), got str"));
+        } else {
+            omega.extract().map_err(|_| PyTypeError::new_err("omega must be a sequence of 3 real numbers (rad/s)"))?
+        };
         Release::new(board, angle_deg, speed, omega3(omega)?, hand, core_angle_deg)
             .map(|inner| PyRelease { inner })
             .map_err(err)
@@ -161,19 +214,24 @@ impl PyRelease {
     /// A release in bowler units: speed (mph), rev rate (rpm), axis rotation and tilt (deg) relative
     /// to the launch direction.
     #[staticmethod]
-    #[pyo3(signature = (board, angle_deg, speed_mph, rev_rate_rpm, axis_rotation_deg, axis_tilt_deg, hand = "right", core_angle_deg = 0.0))]
+    #[pyo3(signature = (board, angle_deg, speed_mph, rev_rate_rpm, axis_rotation_deg, axis_tilt_deg, hand = "right", core_angle_deg = None))]
     #[allow(clippy::too_many_arguments)]
     fn from_bowler(
-        board: f64,
-        angle_deg: f64,
-        speed_mph: f64,
-        rev_rate_rpm: f64,
-        axis_rotation_deg: f64,
-        axis_tilt_deg: f64,
+        board: Arg,
+        angle_deg: Arg,
+        speed_mph: Arg,
+        rev_rate_rpm: Arg,
+        axis_rotation_deg: Arg,
+        axis_tilt_deg: Arg,
         hand: &str,
-        core_angle_deg: f64,
+        core_angle_deg: Option<Arg>,
     ) -> PyResult<Self> {
         let hand = Hand::parse(hand).map_err(err)?;
+        let (board, angle_deg) = (real(board, "board")?, real(angle_deg, "angle_deg")?);
+        let (speed_mph, rev_rate_rpm) = (real(speed_mph, "speed_mph")?, real(rev_rate_rpm, "rev_rate_rpm")?);
+        let axis_rotation_deg = real(axis_rotation_deg, "axis_rotation_deg")?;
+        let axis_tilt_deg = real(axis_tilt_deg, "axis_tilt_deg")?;
+        let core_angle_deg = real_or(core_angle_deg, "core_angle_deg", 0.0)?;
         Release::from_bowler(
             board,
             angle_deg,
@@ -290,8 +348,11 @@ pub struct PyLane {
 #[pymethods]
 impl PyLane {
     #[new]
-    #[pyo3(signature = (length_ft = 60.0, boards = 39, width_in = 41.5))]
-    fn new(length_ft: f64, boards: i64, width_in: f64) -> PyResult<Self> {
+    #[pyo3(signature = (length_ft = None, boards = None, width_in = None))]
+    fn new(length_ft: Option<Arg>, boards: Option<Arg>, width_in: Option<Arg>) -> PyResult<Self> {
+        let length_ft = real_or(length_ft, "length_ft", 60.0)?;
+        let boards = boards.map_or(Ok(39), |b| integer(b, "boards"))?;
+        let width_in = real_or(width_in, "width_in", 41.5)?;
         if !(1..=1000).contains(&boards) {
             return Err(err(BowlError::invalid("boards", boards, "must be in [1, 1000]")));
         }
@@ -478,7 +539,7 @@ impl PyOilPattern {
 
 /// Simulate one shot; returns a dict of metrics and sampled arrays (see `bowlcore.Shot`).
 #[pyfunction]
-#[pyo3(signature = (ball, pattern, release, *, model = "rigid", lane = None, rtol = 1e-8, sample_dt = Some(0.01), max_steps = 20000, h_max = 0.25, stick_slip_band = shot::STICK_SLIP_BAND))]
+#[pyo3(signature = (ball, pattern, release, *, model = "rigid", lane = None, rtol = None, sample_dt = Some(0.01), max_steps = None, h_max = None, stick_slip_band = None))]
 #[allow(clippy::too_many_arguments)]
 fn simulate<'py>(
     py: Python<'py>,
@@ -487,13 +548,17 @@ fn simulate<'py>(
     release: PyRef<'py, PyRelease>,
     model: &str,
     lane: Option<PyRef<'py, PyLane>>,
-    rtol: f64,
+    rtol: Option<Arg<'_, 'py>>,
     sample_dt: Option<f64>,
-    max_steps: i64,
-    h_max: f64,
-    stick_slip_band: f64,
+    max_steps: Option<Arg<'_, 'py>>,
+    h_max: Option<Arg<'_, 'py>>,
+    stick_slip_band: Option<Arg<'_, 'py>>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let model = ModelKind::parse(model).map_err(err)?;
+    let rtol = real_or(rtol, "rtol", 1e-8)?;
+    let max_steps = max_steps.map_or(Ok(20_000), |v| integer(v, "max_steps"))?;
+    let h_max = real_or(h_max, "h_max", 0.25)?;
+    let stick_slip_band = real_or(stick_slip_band, "stick_slip_band", shot::STICK_SLIP_BAND)?;
     if max_steps < 1 {
         return Err(err(BowlError::invalid("max_steps", max_steps, "must be >= 1")));
     }
