@@ -131,17 +131,7 @@ impl OilPattern {
                 }
             }
         }
-        let mut p = OilPattern {
-            name: name.to_string(),
-            dry_mu,
-            boards: lane.boards,
-            board_edges: bx,
-            foot_edges: fy,
-            cells,
-            zones: zones.to_vec(),
-        };
-        p.drop_redundant_edges();
-        Ok(p)
+        Ok(OilPattern::build(name, dry_mu, lane.boards, bx, fy, cells, zones.to_vec()))
     }
 
     /// A pattern from a grid of μ: `mu[row][board]` with `rows` rows of `foot_step` ft each from
@@ -188,17 +178,23 @@ impl OilPattern {
         for r in 0..rows {
             cells[(r + 1) * cols..(r + 2) * cols].copy_from_slice(&mu[r * cols..(r + 1) * cols]);
         }
-        let mut p = OilPattern {
-            name: name.to_string(),
-            dry_mu,
-            boards: lane.boards,
-            board_edges: bx,
-            foot_edges: fy,
-            cells,
-            zones: vec![],
-        };
+        Ok(OilPattern::build(name, dry_mu, lane.boards, bx, fy, cells, vec![]))
+    }
+
+    /// Assemble a pattern from its cell table and drop the edges across which μ does not change.
+    fn build(
+        name: &str,
+        dry_mu: f64,
+        boards: u32,
+        bx: Vec<f64>,
+        fy: Vec<f64>,
+        cells: Vec<f64>,
+        zones: Vec<Zone>,
+    ) -> Self {
+        let mut p =
+            OilPattern { name: name.to_string(), dry_mu, boards, board_edges: bx, foot_edges: fy, cells, zones };
         p.drop_redundant_edges();
-        Ok(p)
+        p
     }
 
     fn ncols(&self) -> usize {

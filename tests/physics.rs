@@ -83,7 +83,7 @@ fn isotropic_zone_entered_and_left_within_one_step_matches_closed_form() {
 
 #[test]
 fn isotropic_short_preset_like_pattern_matches_closed_form_over_many_lines() {
-    let zones = [zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)];
+    let zones = short_zones();
     for (board, angle) in [(11.5, 1.8), (5.0, 0.5), (15.0, 3.0), (20.0, 2.0), (10.0, 3.2)] {
         let rel = Release::paper(board, angle);
         let ex = exact(&isotropic_ball(), &zones, 0.2, &rel, &Lane::default());
@@ -102,11 +102,7 @@ fn rigid_contact_momentum_is_conserved_and_energy_never_increases() {
     let lane = Lane::default();
     let ball = asymmetric_ball();
     for name in ["flat", "short"] {
-        let zones: Vec<Zone> = if name == "flat" {
-            vec![zone(1, 39, 0.0, 40.0, 0.04)]
-        } else {
-            vec![zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)]
-        };
+        let zones = preset_zones(name);
         let pat = OilPattern::from_zones(name, &zones, 0.2, &lane).unwrap();
         let rel = Release::from_bowler(10.0, 2.0, 17.0, 400.0, 50.0, 15.0, Hand::Right, 0.0).unwrap();
         let shot = simulate(&ball, &pat, &rel, &lane, &opts(ModelKind::Rigid, 1e-10, Some(0.002))).unwrap();
@@ -130,7 +126,7 @@ fn rigid_contact_momentum_is_conserved_and_energy_never_increases() {
 #[test]
 fn isotropic_slip_never_grows_and_never_turns_while_sliding() {
     let lane = Lane::default();
-    let zones = [zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)];
+    let zones = short_zones();
     let pat = OilPattern::from_zones("short", &zones, 0.2, &lane).unwrap();
     let shot = simulate(
         &isotropic_ball(),
@@ -166,11 +162,7 @@ fn rigid_and_paper_agree_for_an_isotropic_core() {
     let lane = Lane::default();
     let ball = isotropic_ball();
     for name in ["flat", "short"] {
-        let zones: Vec<Zone> = if name == "flat" {
-            vec![zone(1, 39, 0.0, 40.0, 0.04)]
-        } else {
-            vec![zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)]
-        };
+        let zones = preset_zones(name);
         let pat = OilPattern::from_zones(name, &zones, 0.2, &lane).unwrap();
         for (board, angle) in [(11.5, 1.8), (10.0, 3.2), (20.0, 0.0), (25.0, -1.0)] {
             let rel = Release::paper(board, angle);
@@ -248,7 +240,7 @@ fn stick_slip_band_results_converge_as_the_band_shrinks_without_step_collapse() 
     // stick-slips after the roll point. Halving the regularisation band must move the result by
     // less each time (O(ε) convergence), and the step count must stay bounded.
     let lane = Lane::default();
-    let zones = [zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)];
+    let zones = short_zones();
     let pat = OilPattern::from_zones("short", &zones, 0.2, &lane).unwrap();
     let ball = Ball::from_bowler(15.0, 2.48, 0.054, 0.016, 8.55).unwrap();
     let rel = Release::paper(11.5, 1.8);
@@ -308,7 +300,7 @@ fn regression_ball_running_exactly_along_a_cell_edge_reaches_the_pins() {
     // Board 7.5 is the edge between the short pattern's boards 7 and 8; angle 0 with pure forward
     // roll keeps an isotropic ball exactly on it. This once restarted on the edge forever.
     let lane = Lane::default();
-    let zones = [zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)];
+    let zones = short_zones();
     let pat = OilPattern::from_zones("short", &zones, 0.2, &lane).unwrap();
     for ball in [isotropic_ball(), Ball::paper()] {
         for board in [2.5, 7.5, 32.5] {

@@ -50,3 +50,22 @@ pub fn opts(model: ModelKind, rtol: f64, sample_dt: Option<f64>) -> ShotOptions 
 pub fn samples(s: &Shot) -> &Samples {
     s.samples.as_ref().expect("samples were asked for")
 }
+
+/// The short preset's zones (as shipped in patterns.json).
+pub fn short_zones() -> Vec<Zone> {
+    vec![zone(8, 32, 0.0, 35.0, 0.04), zone(3, 7, 0.0, 35.0, 0.10), zone(33, 37, 0.0, 35.0, 0.10)]
+}
+
+/// The flat preset's zone.
+pub fn flat_zones() -> Vec<Zone> {
+    vec![zone(1, 39, 0.0, 40.0, 0.04)]
+}
+
+/// `flat` or `short` zones by name.
+pub fn preset_zones(name: &str) -> Vec<Zone> {
+    if name == "flat" {
+        flat_zones()
+    } else {
+        short_zones()
+    }
+}
