@@ -118,6 +118,11 @@ class Shot:
         return self.breakpoint_distance_m / _FT
 
     @property
+    def gutter_distance_ft(self) -> float:
+        """Where the ball went into the gutter, ft from the foul line (NaN unless it did)."""
+        return self.end_position_m[1] / _FT if self.outcome == "gutter" else float("nan")
+
+    @property
     def boards(self) -> NDArray[np.float64]:
         """Board (bowler's count) along the sampled path."""
         sign = 1.0 if self.hand == "right" else -1.0
@@ -139,6 +144,7 @@ class Shot:
             "entry_angle_deg": self.entry_angle_deg,
             "entry_speed_mph": self.entry_speed_mph,
             "entry_rev_rate_rpm": self.entry_rev_rate_rpm,
+            "gutter_distance_ft": self.gutter_distance_ft,
             "arrows_board": self.arrows_board,
             "breakpoint_board": self.breakpoint_board,
             "breakpoint_distance_ft": self.breakpoint_distance_ft,

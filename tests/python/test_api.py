@@ -575,3 +575,13 @@ def test_random_valid_releases_simulate(
     assert set(np.unique(s.phase).tolist()) <= {0, 1}
     assert np.all(np.diff(s.t) > 0)
     assert math.isfinite(s.t_end) and s.t_end > 0
+
+
+def test_gutter_shot_reports_where_it_left_the_lane() -> None:
+    # Straight out toward the right gutter with no hook: it must leave the lane, and say where.
+    rel = Release(board=5.0, angle_deg=3.0, speed=8.0, omega=(-70.0, 0.0, 0.0))
+    shot = bowlcore.simulate(Ball.paper(), patterns.load("flat"), rel)
+    assert shot.outcome == "gutter"
+    assert 0.0 < shot.gutter_distance_ft < 60.0
+    assert abs(shot.x[-1]) == pytest.approx(shot.lane.width / 2, abs=1e-9)
+    assert np.isnan(shot.entry_board)
