@@ -102,6 +102,8 @@ pub struct Rigid {
     r: f64,
     ib: Vector3<f64>,
     ib_inv: Vector3<f64>,
+    /// `1/(I_b + m r²)` per body axis (rolling kinematics).
+    rolling_dinv: Vector3<f64>,
     /// (I_max − I_min) / I_min: how much orientation errors matter to the dynamics.
     anisotropy: f64,
 }
@@ -111,7 +113,15 @@ impl Rigid {
     pub fn new(ball: &Ball) -> Self {
         let ib = ball.principal_inertia();
         let (lo, hi) = (ib.min(), ib.max());
-        Rigid { m: ball.mass, r: ball.radius, ib, ib_inv: ib.map(|v| 1.0 / v), anisotropy: (hi - lo) / lo }
+        let mr2 = ball.mass * ball.radius * ball.radius;
+        Rigid {
+            m: ball.mass,
+            r: ball.radius,
+            ib,
+            ib_inv: ib.map(|v| 1.0 / v),
+            rolling_dinv: ib.map(|v| 1.0 / (v + mr2)),
+            anisotropy: (hi - lo) / lo,
+        }
     }
 
     /// Body→lane rotation matrix of the (not necessarily unit) quaternion in `y[7..11]`:
@@ -147,9 +157,10 @@ impl Rigid {
     fn rolling_kinematics(&self, y: &[f64; 11]) -> (Vector3<f64>, Vector3<f64>) {
         let rot = Self::rotation(y);
         let mr2 = self.m * self.r * self.r;
-        let dinv = self.ib.map(|v| 1.0 / (v + mr2));
+        let dinv = self.rolling_dinv;
         let a_inv = |b: &Vector3<f64>| rot * (rot.tr_mul(b)).component_mul(&dinv);
-        let g = a_inv(&Vector3::z());
+        // Rᵀẑ is R's third row.
+        let g = rot * Vector3::new(rot[(2, 0)], rot[(2, 1)], rot[(2, 2)]).component_mul(&dinv);
         let k = mr2 / (1.0 - mr2 * g.z);
         let solve = |b: &Vector3<f64>| a_inv(b) + g * (k * g.dot(b));
         let w = solve(&Vector3::new(y[4], y[5], y[6]));

@@ -674,7 +674,11 @@ fn run<const N: usize, M: BallModel<N>>(
         // A step that starts exactly on an edge (a restart there) counts as inside until the
         // value leaves zero; a ball running exactly along an edge (value 0 → 0) is not crossing it.
         let mut on_edge = [true; 4];
-        for k in 1..=POSITION_SAMPLES {
+        // Skip the scan when no x-edge is within reach: |x(t) − x₀| ≤ |v_x| h + ½ a h² with
+        // |a| ≤ 2g (friction is at most μ g ≤ g).
+        let reach = dense.h * ystart[2].abs() + dense.h * dense.h * G + 1e-9;
+        let far = x_stops.iter().all(|&e| pos_value(e, ystart[0], 0.0) > reach);
+        for k in 1..=if far { 0 } else { POSITION_SAMPLES } {
             let th = k as f64 / POSITION_SAMPLES as f64;
             if best.is_some_and(|(r, _)| r < th - 1.0 / POSITION_SAMPLES as f64) {
                 break;
