@@ -333,3 +333,32 @@ fn regression_asymmetric_slip_does_not_stall_between_landing_and_snap_at_tight_r
     // Converged: the snap moves the path by O(u_snap²/(μ g)), far below a micrometre.
     assert!((ends[1] - ends[2]).abs() < 1e-6 && (ends[0] - ends[2]).abs() < 1e-5, "end x {ends:?}");
 }
+
+#[test]
+fn isotropic_closed_form_errors_over_all_zone_cases() {
+    // The acceptance bound over every zone case and line at once; the largest deviations are
+    // printed for the record (run with --nocapture).
+    let lane = Lane::default();
+    let cases: Vec<Vec<Zone>> = vec![
+        vec![zone(1, 39, 0.0, 40.0, 0.04)],
+        short_zones(),
+        vec![zone(1, 7, 0.0, 40.0, 0.04), zone(8, 8, 0.0, 60.0, 0.25), zone(9, 39, 0.0, 40.0, 0.04)],
+        vec![zone(1, 39, 0.0, 20.0, 0.04), zone(1, 39, 20.0, 21.0, 0.3), zone(1, 39, 21.0, 40.0, 0.04)],
+    ];
+    let (mut dx, mut dt) = (0.0f64, 0.0f64);
+    for zones in &cases {
+        let pat = OilPattern::from_zones("c", zones, 0.2, &lane).unwrap();
+        for (b, a) in [(11.5, 1.8), (15.0, 3.0), (20.0, 2.0), (10.0, 3.2)] {
+            let rel = Release::paper(b, a);
+            let ex = exact(&isotropic_ball(), zones, 0.2, &rel, &lane);
+            if ex.gutter {
+                continue;
+            }
+            let s = simulate(&isotropic_ball(), &pat, &rel, &lane, &opts(ModelKind::Rigid, 1e-9, None)).unwrap();
+            dx = dx.max((s.end_position[0] - ex.state.p[0]).abs());
+            dt = dt.max((s.t_roll - ex.t_roll).abs());
+        }
+    }
+    println!("closed form at rtol 1e-9: max entry error {dx:.2e} m, max roll-time error {dt:.2e} s");
+    assert!(dx < 1e-6 && dt < 1e-6);
+}
