@@ -585,3 +585,13 @@ def test_gutter_shot_reports_where_it_left_the_lane() -> None:
     assert 0.0 < shot.gutter_distance_ft < 60.0
     assert abs(shot.x[-1]) == pytest.approx(shot.lane.width / 2, abs=1e-9)
     assert np.isnan(shot.entry_board)
+
+
+@pytest.mark.parametrize("model", ["rigid", "paper"])
+def test_step_limit_ends_the_shot_with_an_error_outcome_and_its_reason(model: str) -> None:
+    shot = bowlcore.simulate(Ball.paper(), patterns.load("short"), Release.paper(11.5, 1.8), model=model, max_steps=3)
+    assert shot.outcome == "error"
+    assert "step limit of 3 steps" in shot.reason
+    assert np.isnan(shot.entry_board)
+    assert shot.n_steps + shot.n_rejected + shot.n_events <= 3
+    assert np.all(np.isfinite(shot.x)) and shot.t[-1] == shot.t_end
