@@ -332,7 +332,31 @@ impl<const N: usize> Dopri<N> {
 /// Find θ in `[a, b]` with `g(θ) = 0`, given `g(a) > 0 ≥ g(b)`, by the Illinois variant of regula
 /// falsi; stops when the bracket is below `tol` (in θ). Returns the right end of the final bracket,
 /// so the returned point is never before the event.
+///
+/// `ga == f64::MIN_POSITIVE` marks a start exactly on the event surface (a restart on a friction
+/// edge): there `g` is 0 at `a`, rises as the ball moves into its cell, and the root sought is the
+/// later return through 0. Regula falsi would crawl to `a`, so the bracket is bisected, counting
+/// `g = 0` as not yet crossed, until a point with `g > 0` is found.
 pub fn locate_root(mut a: f64, mut ga: f64, mut b: f64, mut gb: f64, tol: f64, g: impl Fn(f64) -> f64) -> f64 {
+    if ga == f64::MIN_POSITIVE {
+        while b - a > tol {
+            let c = 0.5 * (a + b);
+            let gc = g(c);
+            if gc < 0.0 {
+                b = c;
+                gb = gc;
+            } else {
+                a = c;
+                ga = gc;
+                if gc > 0.0 {
+                    break;
+                }
+            }
+        }
+        if ga <= 0.0 {
+            return b;
+        }
+    }
     let mut side = 0i8;
     for _ in 0..100 {
         if b - a <= tol {

@@ -21,6 +21,7 @@ pub mod pattern;
 pub mod reference;
 pub mod release;
 pub mod shot;
+pub mod sweep;
 pub mod units;
 
 #[cfg(feature = "python")]

@@ -843,8 +843,16 @@ fn run<const N: usize, M: BallModel<N>>(
                 return d.shot;
             }
             Stop::CellXLo | Stop::CellXHi | Stop::CellYLo | Stop::CellYHi => {
-                let v = model.velocity(d.phase, &ye);
-                d.cell = map.locate(ye[0], ye[1], v[0], v[1]);
+                // The crossed edge decides the next cell, not the velocity at the root: a ball
+                // that starts on an edge with a tiny velocity one way and an acceleration the
+                // other way leaves the cell on the acceleration's side.
+                let (ix, iy) = (d.cell.ix, d.cell.iy);
+                d.cell = match e {
+                    Stop::CellXLo => map.cell(ix - 1, iy),
+                    Stop::CellXHi => map.cell(ix + 1, iy),
+                    Stop::CellYLo => map.cell(ix, iy - 1),
+                    _ => map.cell(ix, iy + 1),
+                };
                 ye = d.check_roll(&ye);
             }
             Stop::SlipZero => ye = d.try_roll(te, &ye),

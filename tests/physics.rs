@@ -362,3 +362,35 @@ fn isotropic_closed_form_errors_over_all_zone_cases() {
     println!("closed form at rtol 1e-9: max entry error {dx:.2e} m, max roll-time error {dt:.2e} s");
     assert!(dx < 1e-6 && dt < 1e-6);
 }
+
+#[test]
+fn regression_ball_starting_on_an_edge_with_a_tiny_outward_velocity_leaves_on_the_hook_side() {
+    // Launch angle 2.8e-17° (0.1° plus a −0.1° error node in floating point) on board 2.5, the edge
+    // between dry boards 1-2 and oiled 3-7: v_x is +4e-18 m/s while the hook pulls the other way.
+    // The root of the crossing then sits where v_x is still positive; the cell must be the one
+    // beyond the crossed edge, or the shot restarts in the old cell forever.
+    let lane = Lane::default();
+    let pat = OilPattern::from_zones("short", &short_zones(), 0.2, &lane).unwrap();
+    for model in [ModelKind::Paper, ModelKind::Rigid] {
+        for (board, angle) in [(2.5, 2.7755575615628914e-17), (7.5, 1e-15), (32.5, -1e-16)] {
+            let rel = Release::paper(board, angle);
+            let s = simulate(&Ball::paper(), &pat, &rel, &lane, &opts(model, 1e-6, None)).unwrap();
+            assert_ne!(s.outcome, Outcome::Error, "board {board} angle {angle} {model:?}: {}", s.reason);
+            assert!(s.n_events < 50, "board {board} angle {angle} {model:?}: {} events", s.n_events);
+        }
+    }
+}
+
+#[test]
+fn regression_ball_that_dips_into_a_cell_and_back_within_a_sample_keeps_moving() {
+    // Board 9.5 at 1.1° on the short pattern: the ball crosses into boards 3-7 (μ 0.10) just
+    // before its breakpoint and hooks back out within a few milliseconds. The return crossing
+    // starts on the edge; its root was found at the start again and again.
+    let lane = Lane::default();
+    let pat = OilPattern::from_zones("short", &short_zones(), 0.2, &lane).unwrap();
+    for model in [ModelKind::Paper, ModelKind::Rigid] {
+        let s = simulate(&Ball::paper(), &pat, &Release::paper(9.5, 1.1), &lane, &opts(model, 1e-6, None)).unwrap();
+        assert_eq!(s.outcome, Outcome::Pins, "{model:?}: {}", s.reason);
+        assert!(s.n_events < 20, "{model:?}: {} events", s.n_events);
+    }
+}

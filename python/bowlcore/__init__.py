@@ -10,20 +10,27 @@ hand-side gutter; entry angles are positive moving back into the pocket.
 
 from __future__ import annotations
 
-from . import patterns
+from . import carry, patterns
 from ._core import Ball, BowlcoreError, Lane, OilPattern, Release
+from .carry import CarryTable, DefaultCarry
 from .shot import PHASES, Shot, simulate
+from .sweep import SweepResult, sweep
 
 __all__ = [
     "Ball",
     "BowlcoreError",
+    "CarryTable",
+    "DefaultCarry",
     "Lane",
     "OilPattern",
     "PHASES",
     "Release",
     "Shot",
+    "SweepResult",
+    "carry",
     "patterns",
     "simulate",
+    "sweep",
 ]
 
 __version__ = "0.1.0"

@@ -617,9 +617,105 @@ fn simulate<'py>(
     Ok(d)
 }
 
+/// Run a board × angle × angle-error sweep; returns a dict of arrays shaped
+/// (boards, angles, error nodes): outcome code, entry offset (m), entry angle (deg), entry board,
+/// integrator steps. Runs in chunks with the GIL released, calling `progress(done, total)` and
+/// checking for Ctrl-C between chunks.
+#[pyfunction]
+#[pyo3(signature = (ball, pattern, release, boards, angles_deg, angle_offsets_deg, *, model = "rigid", lane = None, rtol = None, max_steps = None, spin_follows_launch = true, threads = None, progress = None))]
+#[allow(clippy::too_many_arguments)]
+fn sweep<'py>(
+    py: Python<'py>,
+    ball: PyRef<'py, PyBall>,
+    pattern: PyRef<'py, PyOilPattern>,
+    release: PyRef<'py, PyRelease>,
+    boards: Vec<f64>,
+    angles_deg: Vec<f64>,
+    angle_offsets_deg: Vec<f64>,
+    model: &str,
+    lane: Option<PyRef<'py, PyLane>>,
+    rtol: Option<Arg<'_, 'py>>,
+    max_steps: Option<Arg<'_, 'py>>,
+    spin_follows_launch: bool,
+    threads: Option<Arg<'_, 'py>>,
+    progress: Option<Bound<'py, PyAny>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let model = ModelKind::parse(model).map_err(err)?;
+    let rtol = real_or(rtol, "rtol", 1e-8)?;
+    let max_steps = max_steps.map_or(Ok(20_000), |v| integer(v, "max_steps"))?;
+    if max_steps < 1 {
+        return Err(err(BowlError::invalid("max_steps", max_steps, "must be >= 1")));
+    }
+    let available = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let threads = match threads {
+        Some(t) if !t.is_none() => integer(t, "threads")?,
+        _ => available as i64,
+    };
+    if !(1..=1024).contains(&threads) {
+        return Err(err(BowlError::invalid("threads", threads, "must be an integer in [1, 1024]")));
+    }
+    if let Some(cb) = &progress {
+        if !cb.is_callable() {
+            return Err(PyTypeError::new_err("progress must be callable as progress(done, total) or None"));
+        }
+    }
+    let lane = lane_or_default(lane);
+    let opts = ShotOptions { model, rtol, max_steps: max_steps as u64, sample_dt: None, ..ShotOptions::default() };
+    opts.check().map_err(err)?;
+    let grid = crate::sweep::SweepGrid { boards, angles_deg, offsets_deg: angle_offsets_deg, spin_follows_launch };
+    let (b, r) = (ball.inner, release.inner);
+    grid.check(&lane, &r).map_err(err)?;
+    let map = pattern.inner.friction_map(&lane).map_err(err)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads as usize)
+        .build()
+        .map_err(|e| PyValueError::new_err(format!("could not start {threads} threads: {e}")))?;
+    let total = grid.len();
+    let blank = crate::sweep::ShotSummary {
+        outcome: 3,
+        entry_offset: f64::NAN,
+        entry_angle_deg: f64::NAN,
+        entry_board: f64::NAN,
+        steps: 0,
+    };
+    let mut out = vec![blank; total];
+    // Chunks of a few hundred milliseconds at most, so progress is smooth and Ctrl-C is prompt.
+    let chunk = (threads as usize * 256).clamp(64, 1 << 16);
+    let mut done = 0;
+    while done < total {
+        let end = (done + chunk).min(total);
+        let slice = &mut out[done..end];
+        let (gr, mp, ln) = (&grid, &map, &lane);
+        py.detach(|| pool.install(|| crate::sweep::run_range(&b, mp, ln, &r, gr, &opts, done, slice)));
+        done = end;
+        py.check_signals()?;
+        if let Some(cb) = &progress {
+            cb.call1((done, total))?;
+        }
+    }
+    let shape = (grid.boards.len(), grid.angles_deg.len(), grid.offsets_deg.len());
+    let arr = |f: &dyn Fn(&crate::sweep::ShotSummary) -> f64| -> PyResult<Bound<'py, numpy::PyArray3<f64>>> {
+        let v: Vec<f64> = out.iter().map(f).collect();
+        numpy::ndarray::Array3::from_shape_vec(shape, v)
+            .map(|a| a.into_pyarray(py))
+            .map_err(|e| PyValueError::new_err(e.to_string()))
+    };
+    let d = PyDict::new(py);
+    let codes: Vec<u8> = out.iter().map(|s| s.outcome).collect();
+    let steps: Vec<u32> = out.iter().map(|s| s.steps).collect();
+    let to3 = |e: numpy::ndarray::ShapeError| PyValueError::new_err(e.to_string());
+    d.set_item("outcome", numpy::ndarray::Array3::from_shape_vec(shape, codes).map_err(to3)?.into_pyarray(py))?;
+    d.set_item("steps", numpy::ndarray::Array3::from_shape_vec(shape, steps).map_err(to3)?.into_pyarray(py))?;
+    d.set_item("entry_offset_m", arr(&|s| s.entry_offset)?)?;
+    d.set_item("entry_angle_deg", arr(&|s| s.entry_angle_deg)?)?;
+    d.set_item("entry_board", arr(&|s| s.entry_board)?)?;
+    d.set_item("threads", threads)?;
+    Ok(d)
+}
+
 /// The compiled core of bowlcore.
 #[pymodule]
 mod _core {
     #[pymodule_export]
-    use super::{simulate, BowlcoreError, PyBall, PyLane, PyOilPattern, PyRelease};
+    use super::{simulate, sweep, BowlcoreError, PyBall, PyLane, PyOilPattern, PyRelease};
 }

@@ -1,0 +1,134 @@
+"""Pin carry: the chance that an entry (offset from the head pin, entry angle) strikes.
+
+No pin-carry table is published (the seed paper's Fig. 4 is taken from a 2009 USBC Bowl Expo
+presentation that is not public), so the default model is built from the facts DESIGN.md §8 lists and
+its calibration is written here in full:
+
+* best hit at board 17.5, i.e. 2.5 boards (6.8 cm) from the head pin's centre on the hook side, at an
+  entry angle of about 6°;
+* at a fixed offset the chance rises with the entry angle up to about 6° (the paper's Fig. 4: highest
+  at 6°, lowest at 2°);
+* at 6°, boards 17–18.5 (offsets 4.1–8.1 cm) keep more than 90 % (an uncertain press summary);
+* the paper's "pocket" is 1.3–14.0 cm on the hook side.
+
+Model: ``P(o, θ) = peak(θ) · exp(−((o − 6.8 cm)/w(θ, side))⁴)`` — a flat-topped bump around the
+pocket. ``peak(θ) = 0.95 / (1 + exp(−(θ − 3°)/0.9°))`` gives 0.92 at 6°, 0.72 at 4° and 0.24 at 2°,
+flat beyond 6°. The half-widths grow with angle, ``w = w6 · (0.55 + 0.45·min(θ, 6°)/6°)``, with
+``w6 = 5.3 cm`` on the light side (offsets above 6.8 cm) and ``4.3 cm`` on the heavy side (toward the
+head pin), so that at 6° boards 17–18.5 keep ≥ 90 % and the chance at the pocket's light edge (14 cm)
+is below 5 %. Entries with a non-positive entry angle or on the Brooklyn side (offset ≤ 0) score 0.
+Users with their own data should pass a :class:`CarryTable`.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+from typing import Protocol, Union
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ._core import BowlcoreError
+
+__all__ = ["CarryModel", "DefaultCarry", "CarryTable", "in_pocket", "POCKET_CM", "BEST_OFFSET_CM"]
+
+#: The seed paper's pocket, cm from the head pin's centre on the hook side.
+POCKET_CM = (1.3, 14.0)
+#: Board 17.5 on a USBC lane, cm from the head pin's centre.
+BEST_OFFSET_CM = 2.5 * 2.54 * 41.5 / 39.0
+
+FloatArray = NDArray[np.float64]
+
+
+class CarryModel(Protocol):
+    """Anything that maps entries to strike chances in [0, 1]."""
+
+    def chance(self, offset_cm: ArrayLike, angle_deg: ArrayLike) -> FloatArray:
+        """Strike chance for entry offsets (cm, + hook side) and entry angles (deg)."""
+        ...
+
+
+def in_pocket(offset_cm: ArrayLike) -> NDArray[np.bool_]:
+    """The paper's pocket classifier: 1.3 ≤ offset ≤ 14.0 cm on the hook side (NaN → False)."""
+    o = np.asarray(offset_cm, dtype=float)
+    with np.errstate(invalid="ignore"):
+        return np.asarray((o >= POCKET_CM[0]) & (o <= POCKET_CM[1]))
+
+
+class DefaultCarry:
+    """The documented default strike-chance model (see the module docstring for its calibration)."""
+
+    peak_max = 0.95
+    peak_mid_deg = 3.0
+    peak_scale_deg = 0.9
+    best_offset_cm = BEST_OFFSET_CM
+    width_light_cm = 5.3
+    width_heavy_cm = 4.3
+
+    def chance(self, offset_cm: ArrayLike, angle_deg: ArrayLike) -> FloatArray:
+        """Strike chance for entry offsets (cm, + hook side) and entry angles (deg); NaN → 0."""
+        o, a = np.broadcast_arrays(np.asarray(offset_cm, dtype=float), np.asarray(angle_deg, dtype=float))
+        with np.errstate(invalid="ignore", over="ignore"):
+            peak = self.peak_max / (1.0 + np.exp(-(a - self.peak_mid_deg) / self.peak_scale_deg))
+            grow = 0.55 + 0.45 * np.clip(a, 0.0, 6.0) / 6.0
+            w = np.where(o >= self.best_offset_cm, self.width_light_cm, self.width_heavy_cm) * grow
+            p = peak * np.exp(-(((o - self.best_offset_cm) / w) ** 4))
+            p = np.where((o > 0.0) & (a > 0.0) & np.isfinite(o) & np.isfinite(a), p, 0.0)
+        return np.asarray(p, dtype=np.float64)
+
+
+class CarryTable:
+    """A user's strike-chance table on a grid of entry offsets (cm) × entry angles (deg),
+    bilinearly interpolated; outside the grid the nearest edge value is used."""
+
+    def __init__(self, offsets_cm: ArrayLike, angles_deg: ArrayLike, chance: ArrayLike) -> None:
+        o = np.asarray(offsets_cm, dtype=float)
+        a = np.asarray(angles_deg, dtype=float)
+        c = np.asarray(chance, dtype=float)
+        for name, v in (("offsets_cm", o), ("angles_deg", a)):
+            if v.ndim != 1 or v.size < 2:
+                raise BowlcoreError(f"invalid shape of {name}: got {v.shape}, expected a 1-D array of >= 2 values")
+            if not np.all(np.isfinite(v)) or not np.all(np.diff(v) > 0):
+                raise BowlcoreError(f"invalid {name}: must be finite and strictly increasing")
+        if c.shape != (o.size, a.size):
+            raise BowlcoreError(f"invalid shape of chance: got {c.shape}, expected ({o.size}, {a.size})")
+        if not np.all(np.isfinite(c)) or c.min() < 0.0 or c.max() > 1.0:
+            raise BowlcoreError("invalid chance: every value must be finite and in [0, 1]")
+        self.offsets_cm, self.angles_deg, self.table = o, a, c
+
+    @classmethod
+    def from_csv(cls, path: Union[str, Path]) -> CarryTable:
+        """Read a CSV: header row ``offset_cm, <angle 1>, <angle 2>, ...``, then one row per offset."""
+        with open(path, newline="", encoding="utf-8") as f:
+            rows = [r for r in csv.reader(f) if r and not r[0].lstrip().startswith("#")]
+        if len(rows) < 3:
+            raise BowlcoreError(f"invalid carry CSV {path}: need a header and at least 2 rows")
+        try:
+            angles = [float(x) for x in rows[0][1:]]
+            body = [[float(x) for x in r] for r in rows[1:]]
+        except ValueError as e:
+            raise BowlcoreError(f"invalid carry CSV {path}: {e}") from None
+        if any(len(r) != len(angles) + 1 for r in body):
+            raise BowlcoreError(f"invalid carry CSV {path}: every row needs {len(angles) + 1} values")
+        arr = np.array(body)
+        return cls(arr[:, 0], angles, arr[:, 1:])
+
+    def chance(self, offset_cm: ArrayLike, angle_deg: ArrayLike) -> FloatArray:
+        """Bilinear interpolation of the table; NaN entries → 0."""
+        o, a = np.broadcast_arrays(np.asarray(offset_cm, dtype=float), np.asarray(angle_deg, dtype=float))
+        ok = np.isfinite(o) & np.isfinite(a)
+        oc = np.clip(np.where(ok, o, self.offsets_cm[0]), self.offsets_cm[0], self.offsets_cm[-1])
+        ac = np.clip(np.where(ok, a, self.angles_deg[0]), self.angles_deg[0], self.angles_deg[-1])
+        i = np.clip(np.searchsorted(self.offsets_cm, oc) - 1, 0, self.offsets_cm.size - 2)
+        j = np.clip(np.searchsorted(self.angles_deg, ac) - 1, 0, self.angles_deg.size - 2)
+        to = (oc - self.offsets_cm[i]) / (self.offsets_cm[i + 1] - self.offsets_cm[i])
+        ta = (ac - self.angles_deg[j]) / (self.angles_deg[j + 1] - self.angles_deg[j])
+        t = self.table
+        p = (
+            (1 - to) * (1 - ta) * t[i, j]
+            + to * (1 - ta) * t[i + 1, j]
+            + (1 - to) * ta * t[i, j + 1]
+            + to * ta * t[i + 1, j + 1]
+        )
+        return np.asarray(np.where(ok, p, 0.0), dtype=np.float64)

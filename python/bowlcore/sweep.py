@@ -1,0 +1,290 @@
+"""`sweep()`: every starting board × launch angle, scored with pin carry, averaged over the bowler's
+launch-angle error, and the `SweepResult` that holds it.
+
+Bowler error (launch angle ~ N(0, σ), the paper's σ = 0.1°) is integrated by *entry interpolation*:
+each cell is shot at K equispaced error nodes over ±4σ (default K = 17, spacing σ/2); the entry
+offset and angle, which are smooth in the launch angle, are interpolated linearly between nodes onto
+801 points, and the carry chance — discontinuous at pocket edges for a table or classifier, and zero
+in the gutter — is averaged there with normal weights. Where a node's shot does not reach the pins the
+neighbouring interval takes the nearest node's outcome. The error of the method has three parts:
+truncation at ±4σ (6e-5), the fine grid (≤ 1/800 of a jump), and the linear interpolation of the entry
+(second order in the node spacing); a test checks it against a seeded 20 000-sample Monte Carlo.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional, Union
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _core
+from ._core import Ball, BowlcoreError, Lane, OilPattern, Release
+from .carry import CarryModel, DefaultCarry, in_pocket
+
+__all__ = ["sweep", "SweepResult", "OUTCOME_CLASSES"]
+
+#: Names of the codes in :attr:`SweepResult.outcome_class`.
+OUTCOME_CLASSES = {-1: "error", 0: "gutter", 1: "miss", 2: "pocket", 3: "strike-zone"}
+_FINE = 801
+_SPAN_SD = 4.0
+
+
+def _grid(name: str, values: ArrayLike) -> NDArray[np.float64]:
+    v = np.atleast_1d(np.asarray(values, dtype=float))
+    if v.ndim != 1 or v.size == 0:
+        raise BowlcoreError(f"invalid shape of {name}: got {v.shape}, expected a non-empty 1-D grid")
+    if not np.all(np.isfinite(v)):
+        raise BowlcoreError(f"invalid {name}: every value must be finite")
+    return v
+
+
+def _sd(name: str, value: float) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    v = float(value)
+    if not (math.isfinite(v) and v >= 0.0):
+        raise BowlcoreError(f"invalid {name} = {value}: must be finite and >= 0")
+    return v
+
+
+@dataclass
+class SweepResult:
+    """A board × angle sweep. Arrays are shaped (boards, angles); boards in the bowler's count,
+    angles in degrees, offsets in cm (+ on the hook side)."""
+
+    boards: NDArray[np.float64]
+    angles_deg: NDArray[np.float64]
+    angle_sd_deg: float
+    outcome_class: NDArray[np.int8]
+    """-1 error, 0 gutter, 1 miss (reached the pins outside the pocket, or stalled), 2 pocket
+    (1.3–14.0 cm), 3 strike zone (pocket with nominal chance ≥ ``strike_zone``)."""
+    entry_offset_cm: NDArray[np.float64]
+    """Nominal (error-free) entry offset, cm; NaN if the shot did not reach the pins."""
+    entry_angle_deg: NDArray[np.float64]
+    """Nominal entry angle, degrees."""
+    chance: NDArray[np.float64]
+    """Strike chance of the nominal shot."""
+    chance_with_error: NDArray[np.float64]
+    """Strike chance averaged over the launch-angle error."""
+    spread_1sd_cm: NDArray[np.float64]
+    """Range of entry offsets over launch-angle errors within ±1σ, cm (the paper's miss room)."""
+    spread_2sd_cm: NDArray[np.float64]
+    """Range of entry offsets within ±2σ, cm."""
+    miss_room_deg: NDArray[np.float64]
+    """Width of the launch-angle error interval around the nominal that keeps the ball in the
+    pocket, degrees (0 if the nominal shot misses it)."""
+    errors: NDArray[np.int32]
+    """Shots per cell that ended in an integration error (step limit); counted, not dropped."""
+    model: str = "rigid"
+    pattern: str = ""
+    hand: str = "right"
+    node_offsets_deg: NDArray[np.float64] = field(default_factory=lambda: np.zeros(0))
+    node_entry_offset_cm: Optional[NDArray[np.float64]] = None
+    """Per-node entry offsets (boards, angles, nodes), if asked for with ``keep_nodes=True``."""
+    node_entry_angle_deg: Optional[NDArray[np.float64]] = None
+    node_outcome: Optional[NDArray[np.uint8]] = None
+
+    def best(self, n: int = 5) -> list[dict[str, Any]]:
+        """The top ``n`` lines by chance with error: board, angle, chances, entry, spreads, miss room,
+        and the paper's coordinates (x0 in boards from the left edge for a right-hander)."""
+        if not isinstance(n, int) or n < 1:
+            raise BowlcoreError(f"invalid n = {n!r}: must be an integer >= 1")
+        flat = np.argsort(-np.nan_to_num(self.chance_with_error, nan=-1.0), axis=None, kind="stable")[:n]
+        out = []
+        for k in flat:
+            i, j = np.unravel_index(k, self.chance_with_error.shape)
+            b = float(self.boards[i])
+            out.append(
+                {
+                    "board": b,
+                    "angle_deg": float(self.angles_deg[j]),
+                    "chance": float(self.chance[i, j]),
+                    "chance_with_error": float(self.chance_with_error[i, j]),
+                    "entry_offset_cm": float(self.entry_offset_cm[i, j]),
+                    "entry_angle_deg": float(self.entry_angle_deg[i, j]),
+                    "spread_1sd_cm": float(self.spread_1sd_cm[i, j]),
+                    "spread_2sd_cm": float(self.spread_2sd_cm[i, j]),
+                    "miss_room_deg": float(self.miss_room_deg[i, j]),
+                    "paper_x0_boards": 39.5 - b if self.hand == "right" else b - 0.5,
+                }
+            )
+        return out
+
+    def save(self, path: Union[str, Path]) -> None:
+        """Save to a ``.npz`` file (numpy only, no pickles)."""
+        arrays = {k: v for k, v in self.__dict__.items() if isinstance(v, np.ndarray)}
+        meta = {k: np.asarray(v) for k, v in self.__dict__.items() if isinstance(v, (str, float, int))}
+        np.savez_compressed(path, **arrays, **meta)
+
+    @classmethod
+    def load(cls, path: Union[str, Path]) -> SweepResult:
+        """Load a result written by :meth:`save`."""
+        with np.load(path, allow_pickle=False) as z:
+            d: dict[str, Any] = {k: z[k] for k in z.files}
+        for k in ("model", "pattern", "hand"):
+            d[k] = str(d[k])
+        d["angle_sd_deg"] = float(d["angle_sd_deg"])
+        return cls(**d)
+
+
+def sweep(
+    ball: Ball,
+    pattern: OilPattern,
+    release: Release,
+    *,
+    boards: Optional[ArrayLike] = None,
+    angles_deg: Optional[ArrayLike] = None,
+    angle_sd_deg: float = 0.1,
+    error_nodes: int = 17,
+    carry: Optional[CarryModel] = None,
+    strike_zone: float = 0.8,
+    model: str = "rigid",
+    lane: Optional[Lane] = None,
+    rtol: float = 1e-6,
+    spin: str = "launch",
+    threads: Optional[int] = None,
+    progress: Optional[Callable[[int, int], Any]] = None,
+    keep_nodes: bool = False,
+) -> SweepResult:
+    """Sweep starting boards × launch angles for ``ball`` on ``pattern`` with ``release``'s speed and
+    spin, score each entry with ``carry`` and average over the launch-angle error.
+
+    Args:
+        boards: starting boards (bowler's count); default every board edge to edge, 0.5 … 39.5 —
+            the paper's x0 = 39 … 0.
+        angles_deg: launch angles; default 0–6° in 0.1° steps (the paper's grid).
+        angle_sd_deg: launch-angle error σ (the paper: 0.1°); 0 scores the nominal shots only.
+        error_nodes: shots per cell over ±4σ (odd, ≥ 3); see the module docs for the method.
+        carry: a :class:`~bowlcore.carry.CarryModel`; default :class:`~bowlcore.carry.DefaultCarry`.
+        strike_zone: nominal chance at or above which a pocket hit is classed "strike-zone".
+        model: ``"rigid"`` or ``"paper"``.
+        rtol: integrator tolerance (1e-6 keeps entries within ~1e-5 m).
+        spin: ``"launch"`` keeps the axis rotation and tilt relative to the launch direction as the
+            angle changes (a bowler's hand); ``"lane"`` keeps the spin vector fixed in the lane frame
+            (the paper).
+        threads: worker threads (default: all cores). Results do not depend on it.
+        progress: called as ``progress(done, total)`` between chunks of shots.
+        keep_nodes: also return the entry of every error node.
+    """
+    for name, v, kind in (("ball", ball, Ball), ("pattern", pattern, OilPattern), ("release", release, Release)):
+        if not isinstance(v, kind):
+            raise TypeError(f"{name} must be a bowlcore.{kind.__name__}, got {type(v).__name__}")
+    used_lane = lane if lane is not None else Lane()
+    b = _grid("boards", np.arange(0.5, used_lane.boards + 1.0, 1.0) if boards is None else boards)
+    a = _grid("angles_deg", np.round(np.linspace(0.0, 6.0, 61), 10) if angles_deg is None else angles_deg)
+    sd = _sd("angle_sd_deg", angle_sd_deg)
+    zone = _sd("strike_zone", strike_zone)
+    if zone > 1.0:
+        raise BowlcoreError(f"invalid strike_zone = {strike_zone}: must be in [0, 1]")
+    if isinstance(error_nodes, bool) or not isinstance(error_nodes, (int, np.integer)):
+        raise TypeError(f"error_nodes must be an integer, got {type(error_nodes).__name__}")
+    if error_nodes < 3 or error_nodes % 2 == 0:
+        raise BowlcoreError(f"invalid error_nodes = {error_nodes}: must be an odd integer >= 3")
+    if spin not in ("launch", "lane"):
+        raise BowlcoreError(f"invalid spin = {spin!r}: must be \"launch\" or \"lane\"")
+    if progress is not None and not callable(progress):
+        raise TypeError("progress must be callable as progress(done, total) or None")
+    scorer: CarryModel = carry if carry is not None else DefaultCarry()
+    if not hasattr(scorer, "chance"):
+        raise TypeError("carry must have a chance(offset_cm, angle_deg) method (a CarryModel)")
+    nodes = np.linspace(-_SPAN_SD * sd, _SPAN_SD * sd, error_nodes) if sd > 0 else np.zeros(1)
+    raw = _core.sweep(
+        ball,
+        pattern,
+        release,
+        list(b),
+        list(a),
+        list(nodes),
+        model=model,
+        lane=used_lane,
+        rtol=rtol,
+        spin_follows_launch=(spin == "launch"),
+        threads=threads,
+        progress=progress,
+    )
+    outcome = raw["outcome"]
+    off = raw["entry_offset_m"] * 100.0
+    ang = raw["entry_angle_deg"]
+    mid = nodes.size // 2
+    p_nodes = scorer.chance(off, ang)
+    chance = p_nodes[:, :, mid]
+    chance_err, spread1, spread2, room = _integrate(nodes, sd, outcome, off, ang, scorer)
+    nominal_pins = outcome[:, :, mid] == 0
+    cls = np.where(outcome[:, :, mid] == 1, 0, 1).astype(np.int8)
+    pocket = nominal_pins & in_pocket(off[:, :, mid])
+    cls[pocket] = 2
+    cls[pocket & (chance >= zone)] = 3
+    cls[outcome[:, :, mid] == 3] = -1
+    return SweepResult(
+        boards=b,
+        angles_deg=a,
+        angle_sd_deg=sd,
+        outcome_class=cls,
+        entry_offset_cm=np.where(nominal_pins, off[:, :, mid], np.nan),
+        entry_angle_deg=np.where(nominal_pins, ang[:, :, mid], np.nan),
+        chance=chance,
+        chance_with_error=chance_err,
+        spread_1sd_cm=spread1,
+        spread_2sd_cm=spread2,
+        miss_room_deg=room,
+        errors=(outcome == 3).sum(axis=2).astype(np.int32),
+        model=model,
+        pattern=pattern.name,
+        hand=release.hand,
+        node_offsets_deg=nodes,
+        node_entry_offset_cm=off if keep_nodes else None,
+        node_entry_angle_deg=ang if keep_nodes else None,
+        node_outcome=outcome if keep_nodes else None,
+    )
+
+
+def _integrate(
+    nodes: NDArray[np.float64],
+    sd: float,
+    outcome: NDArray[np.uint8],
+    off: NDArray[np.float64],
+    ang: NDArray[np.float64],
+    scorer: CarryModel,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Entry-interpolation quadrature over the launch-angle error (see the module docs)."""
+    shape = outcome.shape[:2]
+    if nodes.size == 1:
+        p = scorer.chance(off[:, :, 0], ang[:, :, 0])
+        zero = np.zeros(shape)
+        room = np.where(in_pocket(off[:, :, 0]), 0.0, 0.0)
+        return p, zero, zero, room
+    fine = np.linspace(nodes[0], nodes[-1], _FINE)
+    w = np.exp(-0.5 * (fine / sd) ** 2)
+    w /= w.sum()
+    h = nodes[1] - nodes[0]
+    k = np.clip(np.floor((fine - nodes[0]) / h).astype(int), 0, nodes.size - 2)
+    t = (fine - nodes[k]) / h
+    pins = outcome == 0
+    both = pins[:, :, k] & pins[:, :, k + 1]
+    near = np.where(t < 0.5, k, k + 1)
+    f_off = np.where(both, (1 - t) * off[:, :, k] + t * off[:, :, k + 1], off[:, :, near])
+    f_ang = np.where(both, (1 - t) * ang[:, :, k] + t * ang[:, :, k + 1], ang[:, :, near])
+    f_pins = np.where(both, True, pins[:, :, near])
+    p = np.where(f_pins, scorer.chance(f_off, f_ang), 0.0)
+    chance_err = (p * w).sum(axis=2)
+    spreads = []
+    for m in (1.0, 2.0):
+        sel = np.abs(fine) <= m * sd + 1e-12
+        o = np.where(f_pins[:, :, sel], f_off[:, :, sel], np.nan)
+        with np.errstate(all="ignore"):
+            rng = np.nanmax(o, axis=2) - np.nanmin(o, axis=2)
+        spreads.append(np.where(np.all(f_pins[:, :, sel], axis=2), rng, np.nan))
+    # Miss room: the contiguous error interval around 0 that stays in the pocket.
+    inside = f_pins & in_pocket(f_off)
+    c = _FINE // 2
+    step = fine[1] - fine[0]
+    right = np.cumprod(inside[:, :, c:], axis=2).sum(axis=2)
+    left = np.cumprod(inside[:, :, c::-1], axis=2).sum(axis=2)
+    room = np.where(inside[:, :, c], (right + left - 1) * step, 0.0)
+    return chance_err, spreads[0], spreads[1], room
+
+
