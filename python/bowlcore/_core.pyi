@@ -3,7 +3,7 @@
 SI units unless a name says otherwise (``_lb``, ``_in``, ``_ft``, ``_mph``, ``_rpm``, ``_deg``).
 """
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, Literal, final
 
 import numpy as np
@@ -221,3 +221,24 @@ def simulate(
     """Simulate one shot; a dict of metrics (SI units, boards, deg, rpm) and, unless `sample_dt`
     (s) is None, sampled arrays. `h_max`: largest step, s; `stick_slip_band`: friction
     regularisation band for stick-slip, m/s. See `bowlcore.Shot`."""
+
+def sweep(
+    ball: Ball,
+    pattern: OilPattern,
+    release: Release,
+    boards: Sequence[float],
+    angles_deg: Sequence[float],
+    angle_offsets_deg: Sequence[float],
+    *,
+    model: str = "rigid",
+    lane: Lane | None = None,
+    rtol: float = 1e-8,
+    max_steps: int = 20000,
+    spin_follows_launch: bool = True,
+    threads: int | None = None,
+    progress: Callable[[int, int], Any] | None = None,
+) -> dict[str, Any]:
+    """Shoot every board × angle × angle offset (GIL released, in chunks; `progress(done, total)`
+    between chunks; Ctrl-C raises KeyboardInterrupt). Arrays shaped (boards, angles, offsets):
+    `outcome` (uint8: 0 pins, 1 gutter, 2 stalled, 3 error), `entry_offset_m`, `entry_angle_deg`,
+    `entry_board`, `steps` (uint32); and `threads`."""

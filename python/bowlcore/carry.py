@@ -11,12 +11,14 @@ its calibration is written here in full:
 * at 6°, boards 17–18.5 (offsets 4.1–8.1 cm) keep more than 90 % (an uncertain press summary);
 * the paper's "pocket" is 1.3–14.0 cm on the hook side.
 
-Model: ``P(o, θ) = peak(θ) · exp(−((o − 6.8 cm)/w(θ, side))⁴)`` — a flat-topped bump around the
-pocket. ``peak(θ) = 0.95 / (1 + exp(−(θ − 3°)/0.9°))`` gives 0.92 at 6°, 0.72 at 4° and 0.24 at 2°,
+Model: ``P(o, θ) = peak(θ) · exp(−|(o − 6.8 cm)/w(θ, side)|^n(side))``, a flat-topped bump
+around the pocket, steeper toward the head pin (``n = 8``, a nose hit splits) than on the light side
+(``n = 4``). ``peak(θ) = 0.95 / (1 + exp(−(θ − 3°)/0.9°))`` gives 0.92 at 6°, 0.72 at 4° and 0.24 at 2°,
 flat beyond 6°. The half-widths grow with angle, ``w = w6 · (0.55 + 0.45·min(θ, 6°)/6°)``, with
-``w6 = 5.3 cm`` on the light side (offsets above 6.8 cm) and ``4.3 cm`` on the heavy side (toward the
-head pin), so that at 6° boards 17–18.5 keep ≥ 90 % and the chance at the pocket's light edge (14 cm)
-is below 5 %. Entries with a non-positive entry angle or on the Brooklyn side (offset ≤ 0) score 0.
+``w6 = 5.3 cm`` on the light side (offsets above 6.8 cm) and ``4.7 cm`` on the heavy side (toward the
+head pin), so that at 6° boards 17–18.5 keep ≥ 90 % (91.3 % at board 17, 90.6 % at 18.5) and the
+chance at either pocket edge is below 5 % (2.8 % at 14 cm, 3.4 % at 1.3 cm). Entries with a
+non-positive entry angle or on the Brooklyn side (offset ≤ 0) score 0.
 Users with their own data should pass a :class:`CarryTable`.
 """
 
@@ -64,7 +66,9 @@ class DefaultCarry:
     peak_scale_deg = 0.9
     best_offset_cm = BEST_OFFSET_CM
     width_light_cm = 5.3
-    width_heavy_cm = 4.3
+    width_heavy_cm = 4.7
+    power_light = 4.0
+    power_heavy = 8.0
 
     def chance(self, offset_cm: ArrayLike, angle_deg: ArrayLike) -> FloatArray:
         """Strike chance for entry offsets (cm, + hook side) and entry angles (deg); NaN → 0."""
@@ -72,8 +76,10 @@ class DefaultCarry:
         with np.errstate(invalid="ignore", over="ignore"):
             peak = self.peak_max / (1.0 + np.exp(-(a - self.peak_mid_deg) / self.peak_scale_deg))
             grow = 0.55 + 0.45 * np.clip(a, 0.0, 6.0) / 6.0
-            w = np.where(o >= self.best_offset_cm, self.width_light_cm, self.width_heavy_cm) * grow
-            p = peak * np.exp(-(((o - self.best_offset_cm) / w) ** 4))
+            light = o >= self.best_offset_cm
+            w = np.where(light, self.width_light_cm, self.width_heavy_cm) * grow
+            n = np.where(light, self.power_light, self.power_heavy)
+            p = peak * np.exp(-(np.abs((o - self.best_offset_cm) / w) ** n))
             p = np.where((o > 0.0) & (a > 0.0) & np.isfinite(o) & np.isfinite(a), p, 0.0)
         return np.asarray(p, dtype=np.float64)
 

@@ -1,19 +1,23 @@
 """`sweep()`: every starting board × launch angle, scored with pin carry, averaged over the bowler's
 launch-angle error, and the `SweepResult` that holds it.
 
-Bowler error (launch angle ~ N(0, σ), the paper's σ = 0.1°) is integrated by *entry interpolation*:
-each cell is shot at K equispaced error nodes over ±4σ (default K = 17, spacing σ/2); the entry
-offset and angle, which are smooth in the launch angle, are interpolated linearly between nodes onto
-801 points, and the carry chance — discontinuous at pocket edges for a table or classifier, and zero
-in the gutter — is averaged there with normal weights. Where a node's shot does not reach the pins the
-neighbouring interval takes the nearest node's outcome. The error of the method has three parts:
-truncation at ±4σ (6e-5), the fine grid (≤ 1/800 of a jump), and the linear interpolation of the entry
-(second order in the node spacing); a test checks it against a seeded 20 000-sample Monte Carlo.
+Bowler error (launch angle ~ N(0, σ), the paper's σ = 0.1°) is integrated by *shared fine-line
+interpolation*: each board is shot along a fine line of launch angles spaced σ/8 (``resolution``
+points per σ) covering every cell's ±4σ, so neighbouring cells share their shots (on the paper's
+0.1° grid a board needs 545 shots for 61 cells × 65 error nodes). Each cell's entry offset and
+angle are interpolated linearly between its 65 nodes onto 801 points, and the carry chance — smooth
+for the default model, discontinuous at pocket edges for a table or classifier, zero in the gutter —
+is averaged there with normal weights. Where a node's shot does not reach the pins the neighbouring
+interval takes the nearest node's outcome. Error: truncation at ±4σ (6e-5), the fine grid (≤ 1/800 of
+a jump) and the linear interpolation of the entry, which is first order where the entry has a kink
+(a path grazing a friction edge) and second order elsewhere; against a stratified 20 000-sample
+Monte Carlo on the short preset it is below 0.005 (tested to 0.01).
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Optional, Union
@@ -116,9 +120,9 @@ class SweepResult:
 
     def save(self, path: Union[str, Path]) -> None:
         """Save to a ``.npz`` file (numpy only, no pickles)."""
-        arrays = {k: v for k, v in self.__dict__.items() if isinstance(v, np.ndarray)}
-        meta = {k: np.asarray(v) for k, v in self.__dict__.items() if isinstance(v, (str, float, int))}
-        np.savez_compressed(path, **arrays, **meta)
+        data: dict[str, Any] = {k: v for k, v in self.__dict__.items() if isinstance(v, np.ndarray)}
+        data.update({k: np.asarray(v) for k, v in self.__dict__.items() if isinstance(v, (str, float, int))})
+        np.savez_compressed(path, **data)
 
     @classmethod
     def load(cls, path: Union[str, Path]) -> SweepResult:
@@ -139,7 +143,7 @@ def sweep(
     boards: Optional[ArrayLike] = None,
     angles_deg: Optional[ArrayLike] = None,
     angle_sd_deg: float = 0.1,
-    error_nodes: int = 17,
+    resolution: int = 8,
     carry: Optional[CarryModel] = None,
     strike_zone: float = 0.8,
     model: str = "rigid",
@@ -158,7 +162,8 @@ def sweep(
             the paper's x0 = 39 … 0.
         angles_deg: launch angles; default 0–6° in 0.1° steps (the paper's grid).
         angle_sd_deg: launch-angle error σ (the paper: 0.1°); 0 scores the nominal shots only.
-        error_nodes: shots per cell over ±4σ (odd, ≥ 3); see the module docs for the method.
+        resolution: error nodes per σ of launch-angle error (≥ 2); nodes span ±4σ and are shared
+            between cells on the same board (see the module docs for the method and its error).
         carry: a :class:`~bowlcore.carry.CarryModel`; default :class:`~bowlcore.carry.DefaultCarry`.
         strike_zone: nominal chance at or above which a pocket hit is classed "strike-zone".
         model: ``"rigid"`` or ``"paper"``.
@@ -180,10 +185,10 @@ def sweep(
     zone = _sd("strike_zone", strike_zone)
     if zone > 1.0:
         raise BowlcoreError(f"invalid strike_zone = {strike_zone}: must be in [0, 1]")
-    if isinstance(error_nodes, bool) or not isinstance(error_nodes, (int, np.integer)):
-        raise TypeError(f"error_nodes must be an integer, got {type(error_nodes).__name__}")
-    if error_nodes < 3 or error_nodes % 2 == 0:
-        raise BowlcoreError(f"invalid error_nodes = {error_nodes}: must be an odd integer >= 3")
+    if isinstance(resolution, bool) or not isinstance(resolution, (int, np.integer)):
+        raise TypeError(f"resolution must be an integer, got {type(resolution).__name__}")
+    if not 2 <= resolution <= 64:
+        raise BowlcoreError(f"invalid resolution = {resolution}: must be an integer in [2, 64]")
     if spin not in ("launch", "lane"):
         raise BowlcoreError(f"invalid spin = {spin!r}: must be \"launch\" or \"lane\"")
     if progress is not None and not callable(progress):
@@ -191,14 +196,19 @@ def sweep(
     scorer: CarryModel = carry if carry is not None else DefaultCarry()
     if not hasattr(scorer, "chance"):
         raise TypeError("carry must have a chance(offset_cm, angle_deg) method (a CarryModel)")
-    nodes = np.linspace(-_SPAN_SD * sd, _SPAN_SD * sd, error_nodes) if sd > 0 else np.zeros(1)
+    m = int(resolution)
+    nodes = sd / m * np.arange(-_SPAN_SD * m, _SPAN_SD * m + 1) if sd > 0 else np.zeros(1)
+    # Every cell's nodes on one shared line of launch angles per board.
+    wanted = np.round(a[:, None] + nodes[None, :], 9)
+    line, where = np.unique(wanted, return_inverse=True)
+    where = where.reshape(wanted.shape)
     raw = _core.sweep(
         ball,
         pattern,
         release,
         list(b),
-        list(a),
-        list(nodes),
+        list(line),
+        [0.0],
         model=model,
         lane=used_lane,
         rtol=rtol,
@@ -206,6 +216,7 @@ def sweep(
         threads=threads,
         progress=progress,
     )
+    raw = {k: (v[:, where, 0] if isinstance(v, np.ndarray) else v) for k, v in raw.items()}
     outcome = raw["outcome"]
     off = raw["entry_offset_m"] * 100.0
     ang = raw["entry_angle_deg"]
@@ -275,7 +286,8 @@ def _integrate(
     for m in (1.0, 2.0):
         sel = np.abs(fine) <= m * sd + 1e-12
         o = np.where(f_pins[:, :, sel], f_off[:, :, sel], np.nan)
-        with np.errstate(all="ignore"):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN cells: no shot reached the pins
             rng = np.nanmax(o, axis=2) - np.nanmin(o, axis=2)
         spreads.append(np.where(np.all(f_pins[:, :, sel], axis=2), rng, np.nan))
     # Miss room: the contiguous error interval around 0 that stays in the pocket.

@@ -1,0 +1,193 @@
+"""Sweep, carry and error integration at the Python boundary."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+from pathlib import Path
+
+import bowlcore
+import numpy as np
+import pytest
+from bowlcore import Ball, BowlcoreError, CarryTable, DefaultCarry, Release, SweepResult, patterns
+from bowlcore.carry import in_pocket
+
+
+def small_sweep(**kw: object) -> SweepResult:
+    args: dict[str, object] = dict(boards=[8.5, 11.5, 14.5, 20.5], angles_deg=[1.0, 1.8, 2.6, 3.4], model="paper")
+    args.update(kw)
+    return bowlcore.sweep(Ball.paper(), patterns.load("short"), Release.paper(), **args)  # type: ignore[arg-type]
+
+
+def test_results_are_identical_for_one_and_two_threads() -> None:
+    for model in ("paper", "rigid"):
+        r1 = small_sweep(model=model, threads=1, keep_nodes=True)
+        r2 = small_sweep(model=model, threads=2, keep_nodes=True)
+        for name, v in r1.__dict__.items():
+            if isinstance(v, np.ndarray):
+                assert np.array_equal(v, getattr(r2, name), equal_nan=True), name
+
+
+def test_chance_with_error_matches_a_seeded_monte_carlo() -> None:
+    # 5 boards x 20 angles around the short pattern's best region, 20 000 seeded samples per cell.
+    boards = [19.5, 20.5, 21.5, 22.5, 23.5]
+    angles = list(np.round(np.arange(2.5, 4.5, 0.1), 10))
+    ball, pat, rel = Ball.paper(), patterns.load("short"), Release.paper()
+    res = bowlcore.sweep(ball, pat, rel, boards=boards, angles_deg=angles, model="paper", spin="lane")
+    # Stratified: one normal sample per 1/20 000 of probability, so the Monte Carlo's own noise
+    # (≈ 0.0035 per cell for plain sampling) does not swamp the 0.01 being checked.
+    from scipy.special import ndtri
+
+    rng = np.random.default_rng(20261213)
+    n = 20_000
+    samples = 0.1 * ndtri((np.arange(n) + rng.random(n)) / n)
+    raw = bowlcore._core.sweep(ball, pat, rel, boards, angles, list(samples), model="paper", rtol=1e-6,
+                               spin_follows_launch=False)
+    p = DefaultCarry().chance(raw["entry_offset_m"] * 100.0, raw["entry_angle_deg"])
+    p = np.where(raw["outcome"] == 0, p, 0.0)
+    mc = p.mean(axis=2)
+    diff = np.abs(mc - res.chance_with_error)
+    assert mc.max() > 0.5 and mc.min() < 0.3, "the sub-grid should span high and low chances"
+    assert diff.max() < 0.01, f"largest difference from Monte Carlo {diff.max():.4f}"
+
+
+def test_best_lines_are_sorted_and_carry_the_miss_room() -> None:
+    r = small_sweep()
+    best = r.best(3)
+    chances = [b["chance_with_error"] for b in best]
+    assert chances == sorted(chances, reverse=True)
+    assert chances[0] == pytest.approx(np.nanmax(r.chance_with_error))
+    for b in best:
+        assert b["spread_2sd_cm"] >= b["spread_1sd_cm"] >= 0.0
+        assert b["paper_x0_boards"] == pytest.approx(39.5 - b["board"])
+
+
+def test_outcome_classes_follow_the_entries() -> None:
+    r = small_sweep(boards=[1.5, 11.5, 20.5, 30.5], angles_deg=[0.0, 2.0, 4.0])
+    pins = np.isfinite(r.entry_offset_cm)
+    assert np.all(np.isin(r.outcome_class, [-1, 0, 1, 2, 3]))
+    assert np.all(in_pocket(r.entry_offset_cm[r.outcome_class >= 2]))
+    assert np.all(~pins[r.outcome_class == 0])
+    assert np.all(r.chance[r.outcome_class == 3] >= 0.8)
+
+
+def test_zero_error_scores_the_nominal_shot() -> None:
+    r = small_sweep(angle_sd_deg=0.0)
+    assert np.array_equal(r.chance, r.chance_with_error)
+
+
+def test_progress_reports_every_chunk_up_to_the_total() -> None:
+    seen: list[tuple[int, int]] = []
+    small_sweep(progress=lambda done, total: seen.append((done, total)))
+    assert seen and seen[-1][0] == seen[-1][1]
+    assert [d for d, _ in seen] == sorted(d for d, _ in seen)
+
+
+def test_save_and_load_round_trip(tmp_path: Path) -> None:
+    r = small_sweep(keep_nodes=True)
+    r.save(tmp_path / "s.npz")
+    back = SweepResult.load(tmp_path / "s.npz")
+    for name, v in r.__dict__.items():
+        if isinstance(v, np.ndarray):
+            assert np.array_equal(v, getattr(back, name), equal_nan=True), name
+        else:
+            assert getattr(back, name) == v, name
+
+
+@pytest.mark.parametrize(
+    "kw, name",
+    [
+        (dict(boards=[]), "boards"),
+        (dict(angles_deg=[1.0, float("nan")]), "angles_deg"),
+        (dict(boards=[45.0]), "boards[0]"),
+        (dict(angle_sd_deg=-0.1), "angle_sd_deg"),
+        (dict(threads=0), "threads"),
+        (dict(resolution=1), "resolution"),
+        (dict(spin="up"), "spin"),
+        (dict(model="nope"), "model"),
+        (dict(strike_zone=1.5), "strike_zone"),
+    ],
+)
+def test_bad_sweep_input_names_the_parameter(kw: dict[str, object], name: str) -> None:
+    with pytest.raises(BowlcoreError, match=name.replace("[", r"\[").replace("]", r"\]")):
+        small_sweep(**kw)
+
+
+def test_default_carry_follows_the_stated_facts() -> None:
+    c = DefaultCarry()
+    best = 2.5 * 2.54 * 41.5 / 39.0
+    assert best == pytest.approx(6.76, abs=0.01)
+    # Highest at 6 degrees, lowest at 2 (the paper's Fig. 4), rising with angle up to 6.
+    at = c.chance(best, np.array([2.0, 4.0, 6.0]))
+    assert at[0] < at[1] < at[2] and at[2] > 0.9
+    grid = c.chance(best, np.linspace(0.5, 6.0, 12))
+    assert np.all(np.diff(grid) > 0)
+    # Boards 17-18.5 keep > 90 % at 6 degrees; the pocket's light edge is below 5 %.
+    offs = (20.0 - np.array([17.0, 17.5, 18.0, 18.5])) * 2.54 * 41.5 / 39.0
+    assert np.all(c.chance(offs, 6.0) > 0.9)
+    assert c.chance(14.0, 6.0) < 0.05 and c.chance(1.3, 6.0) < 0.05
+    assert c.chance(-3.0, 6.0) == 0.0 and c.chance(float("nan"), 6.0) == 0.0
+    vals = c.chance(np.linspace(-20, 30, 101)[:, None], np.linspace(-2, 10, 25)[None, :])
+    assert vals.min() >= 0.0 and vals.max() <= 1.0
+
+
+def test_carry_table_interpolates_and_reads_csv(tmp_path: Path) -> None:
+    offs, angs = [0.0, 5.0, 10.0], [2.0, 6.0]
+    tab = np.array([[0.0, 0.2], [0.5, 1.0], [0.1, 0.3]])
+    t = CarryTable(offs, angs, tab)
+    assert t.chance(5.0, 6.0) == pytest.approx(1.0)
+    assert t.chance(2.5, 4.0) == pytest.approx(np.mean([0.0, 0.2, 0.5, 1.0]))
+    assert t.chance(100.0, 100.0) == pytest.approx(0.3)  # the nearest edge outside the grid
+    path = tmp_path / "carry.csv"
+    path.write_text("offset_cm,2,6\n0,0,0.2\n5,0.5,1.0\n10,0.1,0.3\n", encoding="utf-8")
+    t2 = CarryTable.from_csv(path)
+    assert np.array_equal(t2.table, tab)
+    r = small_sweep(carry=t2)
+    assert np.all((r.chance >= 0) & (r.chance <= 1))
+
+
+@pytest.mark.parametrize(
+    "args, name",
+    [
+        (([0.0, 1.0], [2.0, 6.0], np.zeros((3, 2))), "chance"),
+        (([0.0], [2.0, 6.0], np.zeros((1, 2))), "offsets_cm"),
+        (([0.0, 1.0], [6.0, 2.0], np.zeros((2, 2))), "angles_deg"),
+        (([0.0, 1.0], [2.0, 6.0], np.array([[0.0, 1.5], [0.0, 0.0]])), "chance"),
+        (([0.0, 1.0], [2.0, 6.0], np.array([[0.0, np.nan], [0.0, 0.0]])), "chance"),
+    ],
+)
+def test_bad_carry_tables_are_rejected(args: tuple[object, object, object], name: str) -> None:
+    with pytest.raises(BowlcoreError, match=name):
+        CarryTable(*args)  # type: ignore[arg-type]
+
+
+def test_pocket_classifier() -> None:
+    assert list(in_pocket([1.0, 1.3, 7.0, 14.0, 14.1, float("nan")])) == [False, True, True, True, False, False]
+
+
+def test_ctrl_c_stops_a_long_sweep_promptly() -> None:
+    code = textwrap.dedent(
+        """
+        import sys, bowlcore as bc
+        print("start", flush=True)
+        bc.sweep(bc.Ball.paper(), bc.patterns.load("short"), bc.Release.paper(),
+                 boards=[x / 10 for x in range(5, 395)], resolution=32, threads=2)
+        print("finished", flush=True)
+        """
+    )
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert proc.stdout is not None
+    assert proc.stdout.readline().strip() == "start"
+    time.sleep(1.5)
+    proc.send_signal(signal.SIGINT)
+    t0 = time.monotonic()
+    try:
+        _, err = proc.communicate(timeout=10)
+    finally:
+        proc.kill()
+    elapsed = time.monotonic() - t0
+    assert "KeyboardInterrupt" in err
+    assert elapsed < 2.0, f"took {elapsed:.2f} s to stop"
