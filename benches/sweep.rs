@@ -30,7 +30,12 @@ fn sweeps(c: &mut Criterion) {
     let pattern = common::preset("short", &lane);
     let map = pattern.friction_map(&lane).unwrap();
     let grid = paper_grid();
-    println!("paper grid: {} boards x {} shared angles = {} shots", grid.boards.len(), grid.angles_deg.len(), grid.len());
+    println!(
+        "paper grid: {} boards x {} shared angles = {} shots",
+        grid.boards.len(),
+        grid.angles_deg.len(),
+        grid.len()
+    );
     let mut group = c.benchmark_group("sweep_paper_grid_short");
     group.sample_size(10);
     for (model, name) in [(ModelKind::Paper, "paper"), (ModelKind::Rigid, "rigid")] {
@@ -40,7 +45,9 @@ fn sweeps(c: &mut Criterion) {
             let blank = ShotSummary { outcome: 3, entry_offset: 0.0, entry_angle_deg: 0.0, entry_board: 0.0, steps: 0 };
             let mut out = vec![blank; grid.len()];
             group.bench_function(format!("{name}/threads={threads}"), |b| {
-                b.iter(|| pool.install(|| run_range(&ball, &map, &lane, &release, black_box(&grid), &opts, 0, &mut out)))
+                b.iter(|| {
+                    pool.install(|| run_range(&ball, &map, &lane, &release, black_box(&grid), &opts, 0, &mut out))
+                })
             });
             let steps: u64 = out.iter().map(|s| s.steps as u64).sum();
             println!("{name}: {:.1} steps per shot", steps as f64 / out.len() as f64);
