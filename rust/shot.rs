@@ -310,6 +310,8 @@ struct Driver<'a, const N: usize, M: BallModel<N>> {
     band: f64,
     /// The band used in stick–slip slides.
     stick_slip_band: f64,
+    /// Slip at the stepper's current state, when the last step's end computed it.
+    u_end: Option<[f64; 2]>,
     /// Friction margin at the start of this step, when the last step's end computed it.
     margin_start: Option<f64>,
     /// Friction margin at the end of this step.
@@ -579,6 +581,7 @@ fn run<const N: usize, M: BallModel<N>>(
         landing: landing_slip(opts.rtol),
         margin_start: None,
         margin_end: None,
+        u_end: None,
         band: 0.0,
         stick_slip_band: opts.stick_slip_band,
     };
@@ -611,7 +614,7 @@ fn run<const N: usize, M: BallModel<N>>(
         }
         let (t0, ystart) = (stepper.t, stepper.y);
         d.margin_start = d.margin_end.take();
-        let u_start = d.slip(&ystart);
+        let u_start = d.u_end.take().unwrap_or_else(|| d.slip(&ystart));
         let slip_start = norm2(u_start);
         if d.phase == Phase::Sliding && slip_start > 1e-13 {
             d.hint = [u_start[0] / slip_start, u_start[1] / slip_start];
@@ -641,6 +644,10 @@ fn run<const N: usize, M: BallModel<N>>(
             return d.shot;
         }
         model.normalize(&mut stepper.y);
+        // The slip at the step's end, once: for the slip events, the end-of-step logic and the
+        // next step's start (the rotation matrix ignores |q|, so normalising does not change it).
+        let u_end = d.slip(&stepper.y);
+        d.u_end = Some(u_end);
         let dense = &stepper.dense;
         // 1. Position events: sign scan of x and y at interior points. Only x can turn back within
         // a step (y increases while the ball goes down the lane), so y is checked at the end only.
@@ -728,7 +735,11 @@ fn run<const N: usize, M: BallModel<N>>(
                 if a >= theta_max {
                     break;
                 }
-                let gb = d.stop_value(e, &if b == 1.0 { stepper.y } else { dense.state(b) });
+                let gb = match (e, b == 1.0) {
+                    (Stop::SlipZero, true) => u_end[0] * d.hint[0] + u_end[1] * d.hint[1],
+                    (Stop::SlipSmall, true) => norm2(u_end) - d.slip_snap,
+                    _ => d.stop_value(e, &if b == 1.0 { stepper.y } else { dense.state(b) }),
+                };
                 if e == Stop::FrictionLimit && b == 1.0 {
                     d.margin_end = Some(gb);
                 }
@@ -760,6 +771,7 @@ fn run<const N: usize, M: BallModel<N>>(
                 d.shot.n_events += 1;
                 let yr = d.try_roll(tp, &yp);
                 d.margin_end = None;
+                d.u_end = None;
                 stepper.restart(&d.segment(), tp, yr);
                 continue;
             }
@@ -789,12 +801,13 @@ fn run<const N: usize, M: BallModel<N>>(
             if d.phase == Phase::Sliding && d.band > 0.0 {
                 // Stick–slip slide: back to exact rolling once the slip is inside the band and
                 // rolling holds; back to plain Coulomb sliding if the slip grows well past it.
-                let un = norm2(model.slip(&stepper.y));
+                let un = norm2(u_end);
                 if un < d.band && d.friction_margin(&model.to_rolling(&stepper.y)) > 0.0 {
                     let (te, ye) = (stepper.t, stepper.y);
                     d.shot.n_events += 1;
                     let yr = d.try_roll(te, &ye);
                     d.margin_end = None;
+                    d.u_end = None;
                     stepper.restart(&d.segment(), te, yr);
                 } else if un > 4.0 * d.band {
                     d.band = 0.0;
@@ -802,11 +815,11 @@ fn run<const N: usize, M: BallModel<N>>(
                     d.shot.n_events += 1;
                     let (te, ye) = (stepper.t, stepper.y);
                     d.margin_end = None;
+                    d.u_end = None;
                     stepper.restart(&d.segment(), te, ye);
                 }
             } else if d.phase == Phase::Sliding {
-                let u = model.slip(&stepper.y);
-                let un = norm2(u);
+                let un = norm2(u_end);
                 let landed = capped_at_zero && un <= 2.0 * d.landing;
                 if un > d.slip_snap && !landed {
                     d.armed = true;
@@ -819,6 +832,7 @@ fn run<const N: usize, M: BallModel<N>>(
                     let t_zero = te + d.time_to_zero_slip(&ye, stepper.derivative()).min(stepper.h);
                     let yr = d.try_roll_at(&ye, t_zero);
                     d.margin_end = None;
+                    d.u_end = None;
                     stepper.restart(&d.segment(), te, yr);
                 }
             }
@@ -861,6 +875,7 @@ fn run<const N: usize, M: BallModel<N>>(
         }
         let seg = d.segment();
         d.margin_end = None;
+        d.u_end = None;
         stepper.restart(&seg, te, ye);
     }
 }
