@@ -6,10 +6,9 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+import bowlcore
 import numpy as np
 import pytest
-
-import bowlcore
 from bowlcore import Ball, Release, SweepResult, patterns
 
 
