@@ -153,6 +153,11 @@ def sweep(
     threads: Optional[int] = None,
     progress: Optional[Callable[[int, int], Any]] = None,
     keep_nodes: bool = False,
+    speed_sd_mph: float = 0.0,
+    board_sd: float = 0.0,
+    rev_sd_rpm: float = 0.0,
+    error_samples: int = 16,
+    seed: int = 0,
 ) -> SweepResult:
     """Sweep starting boards × launch angles for ``ball`` on ``pattern`` with ``release``'s speed and
     spin, score each entry with ``carry`` and average over the launch-angle error.
@@ -174,6 +179,12 @@ def sweep(
         threads: worker threads (default: all cores). Results do not depend on it.
         progress: called as ``progress(done, total)`` between chunks of shots.
         keep_nodes: also return the entry of every error node.
+        speed_sd_mph, board_sd, rev_sd_rpm: σ of release-speed (mph), starting-board and rev-rate
+            (rpm) errors, each N(0, σ) and independent of the angle error. When any is > 0 the chance
+            with error is averaged over ``error_samples`` seeded antithetic Monte Carlo draws of
+            them (``seed``), each integrated over the angle error as above: its Monte Carlo error is
+            about (spread of the per-draw chances)/√samples. Boards pushed off the lane are clipped
+            to its edge boards. The nominal columns (entry, chance, classes, spreads) stay error-free.
     """
     for name, v, kind in (("ball", ball, Ball), ("pattern", pattern, OilPattern), ("release", release, Release)):
         if not isinstance(v, kind):
@@ -196,26 +207,53 @@ def sweep(
     scorer: CarryModel = carry if carry is not None else DefaultCarry()
     if not hasattr(scorer, "chance"):
         raise TypeError("carry must have a chance(offset_cm, angle_deg) method (a CarryModel)")
+    extra = (_sd("speed_sd_mph", speed_sd_mph), _sd("board_sd", board_sd), _sd("rev_sd_rpm", rev_sd_rpm))
+    if isinstance(error_samples, bool) or not isinstance(error_samples, (int, np.integer)):
+        raise TypeError(f"error_samples must be an integer, got {type(error_samples).__name__}")
+    if error_samples < 2 or error_samples % 2:
+        raise BowlcoreError(f"invalid error_samples = {error_samples}: must be an even integer >= 2")
     m = int(resolution)
     nodes = sd / m * np.arange(-_SPAN_SD * m, _SPAN_SD * m + 1) if sd > 0 else np.zeros(1)
     # Every cell's nodes on one shared line of launch angles per board.
     wanted = np.round(a[:, None] + nodes[None, :], 9)
     line, where = np.unique(wanted, return_inverse=True)
     where = where.reshape(wanted.shape)
-    raw = _core.sweep(
-        ball,
-        pattern,
-        release,
-        list(b),
-        list(line),
-        [0.0],
-        model=model,
-        lane=used_lane,
-        rtol=rtol,
-        spin_follows_launch=(spin == "launch"),
-        threads=threads,
-        progress=progress,
-    )
+    draws = np.zeros((1, 3))
+    if any(v > 0 for v in extra):
+        z = np.random.default_rng(seed).standard_normal((error_samples // 2, 3)) * np.array(extra)
+        draws = np.vstack([np.zeros((1, 3)), z, -z])  # the nominal release first, then antithetic pairs
+    total_shots = draws.shape[0] * b.size * line.size
+
+    def run(k: int, rel: Release, boards_k: NDArray[np.float64]) -> dict[str, Any]:
+        def report(done: int, _total: int) -> Any:
+            return progress(k * b.size * line.size + done, total_shots) if progress is not None else None
+
+        return _core.sweep(
+            ball,
+            pattern,
+            rel,
+            list(boards_k),
+            list(line),
+            [0.0],
+            model=model,
+            lane=used_lane,
+            rtol=rtol,
+            spin_follows_launch=(spin == "launch"),
+            threads=threads,
+            progress=report if progress is not None else None,
+        )
+
+    raw = run(0, release, b)
+    extra_chances = []
+    edge = (0.5, used_lane.boards + 0.5)
+    for k, (dv, db, dr) in enumerate(draws[1:], start=1):
+        spin_scale = 1.0 + dr / release.rev_rate_rpm if release.rev_rate_rpm > 0 else 1.0
+        rel_k = Release(release.board, release.angle_deg, max(release.speed + dv * 0.44704, 0.05),
+                        [w * spin_scale for w in release.omega], hand=release.hand,
+                        core_angle_deg=release.core_angle_deg)
+        rk = run(k, rel_k, np.clip(b + db, *edge))
+        ok, ak = rk["outcome"][:, where, 0], rk["entry_angle_deg"][:, where, 0]
+        extra_chances.append(_integrate(nodes, sd, ok, rk["entry_offset_m"][:, where, 0] * 100.0, ak, scorer)[0])
     raw = {k: (v[:, where, 0] if isinstance(v, np.ndarray) else v) for k, v in raw.items()}
     outcome = raw["outcome"]
     off = raw["entry_offset_m"] * 100.0
@@ -224,6 +262,8 @@ def sweep(
     p_nodes = scorer.chance(off, ang)
     chance = p_nodes[:, :, mid]
     chance_err, spread1, spread2, room = _integrate(nodes, sd, outcome, off, ang, scorer)
+    if extra_chances:
+        chance_err = np.mean(extra_chances, axis=0)
     nominal_pins = outcome[:, :, mid] == 0
     cls = np.where(outcome[:, :, mid] == 1, 0, 1).astype(np.int8)
     pocket = nominal_pins & in_pocket(off[:, :, mid])

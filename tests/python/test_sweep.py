@@ -191,3 +191,28 @@ def test_ctrl_c_stops_a_long_sweep_promptly() -> None:
     elapsed = time.monotonic() - t0
     assert "KeyboardInterrupt" in err
     assert elapsed < 2.0, f"took {elapsed:.2f} s to stop"
+
+
+def test_speed_board_and_rev_errors_are_averaged_and_converge() -> None:
+    kw: dict[str, object] = dict(boards=[20.5, 21.5], angles_deg=[3.0, 3.3], speed_sd_mph=0.4, board_sd=0.5,
+                                 rev_sd_rpm=20.0)
+    base = small_sweep(boards=[20.5, 21.5], angles_deg=[3.0, 3.3])
+    few = small_sweep(**kw, error_samples=16)
+    many = small_sweep(**kw, error_samples=128)
+    # The nominal columns do not see the extra error; the chance with error does, and converges.
+    assert np.array_equal(base.chance, few.chance) and np.array_equal(base.entry_offset_cm, few.entry_offset_cm)
+    assert not np.allclose(base.chance_with_error, many.chance_with_error, atol=0.02)
+    assert np.abs(few.chance_with_error - many.chance_with_error).max() < 0.1
+    # Zero extra σ is exactly the angle-only result; a different seed changes only the draws.
+    same = small_sweep(boards=[20.5, 21.5], angles_deg=[3.0, 3.3], speed_sd_mph=0.0, seed=7)
+    assert np.array_equal(same.chance_with_error, base.chance_with_error)
+
+
+@pytest.mark.parametrize(
+    "kw, name",
+    [(dict(speed_sd_mph=-1.0), "speed_sd_mph"), (dict(board_sd=float("inf")), "board_sd"),
+     (dict(rev_sd_rpm=-5.0), "rev_sd_rpm"), (dict(error_samples=3, board_sd=0.5), "error_samples")],
+)
+def test_bad_extra_error_input_names_the_parameter(kw: dict[str, object], name: str) -> None:
+    with pytest.raises(BowlcoreError, match=name):
+        small_sweep(**kw)
