@@ -149,6 +149,7 @@ def sweep(
     model: str = "rigid",
     lane: Optional[Lane] = None,
     rtol: float = 1e-6,
+    max_steps: int = 20000,
     spin: str = "launch",
     threads: Optional[int] = None,
     progress: Optional[Callable[[int, int], Any]] = None,
@@ -173,6 +174,8 @@ def sweep(
         strike_zone: nominal chance at or above which a pocket hit is classed "strike-zone".
         model: ``"rigid"`` or ``"paper"``.
         rtol: integrator tolerance (1e-6 keeps entries within ~1e-5 m).
+        max_steps: step budget per shot; shots that exhaust it are counted in ``errors`` and their
+            cells classed -1 (error) when the nominal shot fails; they score 0.
         spin: ``"launch"`` keeps the axis rotation and tilt relative to the launch direction as the
             angle changes (a bowler's hand); ``"lane"`` keeps the spin vector fixed in the lane frame
             (the paper).
@@ -238,6 +241,7 @@ def sweep(
             model=model,
             lane=used_lane,
             rtol=rtol,
+            max_steps=max_steps,
             spin_follows_launch=(spin == "launch"),
             threads=threads,
             progress=report if progress is not None else None,

@@ -216,3 +216,10 @@ def test_speed_board_and_rev_errors_are_averaged_and_converge() -> None:
 def test_bad_extra_error_input_names_the_parameter(kw: dict[str, object], name: str) -> None:
     with pytest.raises(BowlcoreError, match=name):
         small_sweep(**kw)
+
+
+def test_shots_that_hit_the_step_limit_are_counted_and_flagged() -> None:
+    r = small_sweep(max_steps=5)
+    assert r.errors.sum() > 0
+    assert np.all(r.outcome_class[r.errors == r.node_offsets_deg.size] == -1)
+    assert np.all(r.chance[r.outcome_class == -1] == 0.0)
