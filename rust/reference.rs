@@ -58,35 +58,6 @@ impl IsotropicShot {
             dir: s.dir,
         }
     }
-
-    /// Time to travel from `s` until `y` reaches `y_target` on uniform `mu` (solving the parabola,
-    /// then the straight line). `None` if it never gets there.
-    pub fn time_to_y(&self, s: FreeState, mu: f64, y_target: f64) -> Option<f64> {
-        let rate = mu * G * self.slip_factor();
-        let ts = if s.slip > 0.0 { s.slip / rate } else { 0.0 };
-        let ay = -mu * G * s.dir[1];
-        let dy = y_target - s.p[1];
-        // Sliding part: p_y(τ) = p_y + v_y τ + ½ a_y τ².
-        let reach = s.v[1] * ts + 0.5 * ay * ts * ts;
-        if dy <= reach {
-            let tau = if ay.abs() < 1e-300 {
-                dy / s.v[1]
-            } else {
-                let disc = s.v[1] * s.v[1] + 2.0 * ay * dy;
-                if disc < 0.0 {
-                    return None;
-                }
-                // Smallest positive root, in the cancellation-free form.
-                2.0 * dy / (s.v[1] + disc.sqrt())
-            };
-            return Some(tau);
-        }
-        let vy = s.v[1] + ay * ts;
-        if vy <= 0.0 {
-            return None;
-        }
-        Some(ts + (dy - reach) / vy)
-    }
 }
 
 /// A rectangle of constant friction in lane-frame metres.

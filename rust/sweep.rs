@@ -41,8 +41,8 @@ pub struct ShotSummary {
 }
 
 impl SweepGrid {
-    /// Validate against `lane` and `release`.
-    pub fn check(&self, lane: &Lane, release: &Release) -> Result<()> {
+    /// Validate against `lane`.
+    pub fn check(&self, lane: &Lane) -> Result<()> {
         for (name, v) in
             [("boards", &self.boards), ("angles_deg", &self.angles_deg), ("angle_offsets_deg", &self.offsets_deg)]
         {
@@ -71,7 +71,6 @@ impl SweepGrid {
                 ));
             }
         }
-        let _ = release;
         Ok(())
     }
 

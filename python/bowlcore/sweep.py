@@ -310,8 +310,7 @@ def _integrate(
     if nodes.size == 1:
         p = scorer.chance(off[:, :, 0], ang[:, :, 0])
         zero = np.zeros(shape)
-        room = np.where(in_pocket(off[:, :, 0]), 0.0, 0.0)
-        return p, zero, zero, room
+        return p, zero, zero, zero
     fine = np.linspace(nodes[0], nodes[-1], _FINE)
     w = np.exp(-0.5 * (fine / sd) ** 2)
     w /= w.sum()

@@ -664,7 +664,7 @@ fn sweep<'py>(
     opts.check().map_err(err)?;
     let grid = crate::sweep::SweepGrid { boards, angles_deg, offsets_deg: angle_offsets_deg, spin_follows_launch };
     let (b, r) = (ball.inner, release.inner);
-    grid.check(&lane, &r).map_err(err)?;
+    grid.check(&lane).map_err(err)?;
     let map = pattern.inner.friction_map(&lane).map_err(err)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads as usize)
